@@ -1,0 +1,30 @@
+# One folder per pipeline stage (see README "Architecture"). All stages compile into one object
+# library; libfixpipe.so exports only the GL/GLU/OSMesa C entry points, the static archive gives the
+# unit tests the C++ internals.
+file(GLOB FIXPIPE_STAGE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/vertex/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/primitive/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fragment/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/framebuffer/*.cpp)
+
+add_library(fixpipe_core OBJECT ${FIXPIPE_STAGE_SOURCES})
+target_include_directories(fixpipe_core
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(fixpipe_core PUBLIC glm::glm)
+target_compile_definitions(fixpipe_core PUBLIC GL_GLEXT_PROTOTYPES PRIVATE FIXPIPE_VERSION_STRING="${PROJECT_VERSION}")
+
+add_library(fixpipe SHARED $<TARGET_OBJECTS:fixpipe_core>)
+target_include_directories(fixpipe PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(fixpipe PRIVATE Threads::Threads m)
+set_target_properties(fixpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+add_library(fixpipe::fixpipe ALIAS fixpipe)
+
+# The same objects as a static archive, for unit tests that reach into the stages.
+add_library(fixpipe_internal STATIC $<TARGET_OBJECTS:fixpipe_core>)
+target_link_libraries(fixpipe_internal PUBLIC fixpipe_core Threads::Threads m)
+
+add_subdirectory(heightplot)

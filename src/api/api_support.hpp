@@ -1,0 +1,31 @@
+// Helpers shared by the GL entry points: find the current context, reject calls that are not
+// allowed between glBegin and glEnd, record errors. With no current context every entry point is
+// a no-op (and a query returns zero).
+#pragma once
+
+#include <GL/gl.h>
+
+#include "state/context.hpp"
+
+namespace fixpipe::api {
+
+// The current context, or null. Entry points return immediately on null.
+inline Context* context() { return current_context(); }
+
+// The current context if the call is legal outside glBegin/glEnd; otherwise records
+// GL_INVALID_OPERATION and returns null.
+inline Context* context_outside_begin_end() {
+    Context* ctx = current_context();
+    if (ctx && ctx->immediate.inside_begin_end) {
+        ctx->record_error(GL_INVALID_OPERATION);
+        return nullptr;
+    }
+    return ctx;
+}
+
+inline void error(Context* ctx, GLenum e) { ctx->record_error(e); }
+
+// Send the vertices collected by immediate mode down the pipeline (api/draw_dispatch.cpp).
+void flush_immediate(Context& ctx, bool final_flush);
+
+}  // namespace fixpipe::api

@@ -1,0 +1,126 @@
+// From recorded GL state to the typed per-batch state of the pipeline stages, then the stages:
+// vertex -> primitive assembly, clipping, culling -> rasterization -> fragments.
+#include <algorithm>
+
+#include "api/api_support.hpp"
+#include "primitive/assembly.hpp"
+#include "vertex/transform.hpp"
+
+namespace fixpipe::api {
+
+namespace {
+
+raster::CullMode cull_mode(const RasterState& r) {
+    if (!r.cull_enabled) return raster::CullMode::None;
+    switch (r.cull_face) {
+        case FaceSet::Front: return raster::CullMode::Front;
+        case FaceSet::Back: return raster::CullMode::Back;
+        case FaceSet::FrontAndBack: return raster::CullMode::FrontAndBack;
+    }
+    return raster::CullMode::None;
+}
+
+PrimitiveState primitive_state(Context& ctx) {
+    PrimitiveState s;
+    const int fb_w = ctx.framebuffer.width(), fb_h = ctx.framebuffer.height();
+    s.viewport = ViewportTransform::make(ctx.viewport.x, ctx.viewport.y, ctx.viewport.width, ctx.viewport.height, fb_h,
+                                         ctx.depth.range_near, ctx.depth.range_far);
+    // Pixels may land anywhere in the framebuffer (no viewport scissor), limited by the scissor box
+    // given in GL window coordinates (y up) and converted to top-down rows.
+    raster::PixelRect r{0, 0, fb_w, fb_h};
+    if (ctx.scissor_enabled) {
+        const ScissorBox& b = ctx.scissor;
+        r.x0 = std::max(r.x0, b.x);
+        r.x1 = std::min<long long>(r.x1, static_cast<long long>(b.x) + b.width);
+        r.y0 = std::max<long long>(r.y0, static_cast<long long>(fb_h) - (static_cast<long long>(b.y) + b.height));
+        r.y1 = std::min<long long>(r.y1, static_cast<long long>(fb_h) - b.y);
+    }
+    s.clip_rect = r;
+    s.varying_count = 4;
+    s.flat_shading = ctx.raster.shade_model == ShadeModel::Flat;
+    s.front_face_ccw = ctx.raster.front_face_ccw;
+    s.cull = cull_mode(ctx.raster);
+    s.front_mode = ctx.raster.polygon_mode_front;
+    s.back_mode = ctx.raster.polygon_mode_back;
+    s.point_size = std::clamp(ctx.raster.point_size, 1.0f, limits::kMaxPointSize);
+    s.line_width = std::clamp(ctx.raster.line_width, 1.0f, limits::kMaxLineWidth);
+
+    FragmentState& f = s.fragment;
+    f.color = ctx.framebuffer.color.pixels ? &ctx.framebuffer.color : nullptr;
+    f.depth = &ctx.framebuffer.depth;
+    f.depth_test = ctx.depth.test_enabled && ctx.framebuffer.depth.format != DepthFormat::None;
+    f.depth_func = ctx.depth.func;
+    f.depth_write = ctx.depth.write_mask;
+    f.color_mask = ctx.color.write_mask;
+    return s;
+}
+
+// How many vertices of an unfinished primitive must start the next batch when a full batch is
+// flushed in the middle of glBegin/glEnd, and which ones.
+void carry_over(PrimitiveMode mode, VertexBatch& batch, VertexBatch& next, std::size_t& flush_count) {
+    const std::size_t n = batch.size();
+    flush_count = n;
+    next.clear();
+    switch (mode) {
+        case PrimitiveMode::Points: break;
+        case PrimitiveMode::Lines: flush_count = n - n % 2; break;
+        case PrimitiveMode::Triangles: flush_count = n - n % 3; break;
+        case PrimitiveMode::Quads: flush_count = n - n % 4; break;
+        case PrimitiveMode::LineStrip:
+        case PrimitiveMode::LineLoop:
+            next.push_back(batch[n - 1]);
+            break;
+        case PrimitiveMode::TriangleStrip:
+        case PrimitiveMode::QuadStrip:
+            // Keep an even number of vertices flushed so strip parity (winding) is unchanged.
+            if (n % 2) { flush_count = n - 1; next.push_back(batch[n - 3]); next.push_back(batch[n - 2]); next.push_back(batch[n - 1]); }
+            else { next.push_back(batch[n - 2]); next.push_back(batch[n - 1]); }
+            return;
+        case PrimitiveMode::TriangleFan:
+        case PrimitiveMode::Polygon:
+            next.push_back(batch[0]);
+            next.push_back(batch[n - 1]);
+            break;
+    }
+    for (std::size_t i = flush_count; i < n; ++i) next.push_back(batch[i]);
+}
+
+void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
+    if (batch.empty() || ctx.framebuffer.width() == 0) return;
+    VertexStageState vs;
+    vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
+    static thread_local std::vector<PipelineVertex> processed;
+    run_vertex_stage(vs, batch, processed);
+    const PrimitiveState ps = primitive_state(ctx);
+    assemble_and_draw(ps, mode, processed);
+}
+
+}  // namespace
+
+void flush_immediate(Context& ctx, bool final_flush) {
+    ImmediateState& im = ctx.immediate;
+    if (final_flush) {
+        PrimitiveMode mode = im.mode;
+        if (im.loop_continued && mode == PrimitiveMode::LineLoop) {
+            // The loop was split across batches: finish it as a strip back to its first vertex.
+            im.batch.push_back(im.loop_first);
+            mode = PrimitiveMode::LineStrip;
+        }
+        run_pipeline(ctx, mode, im.batch);
+        im.batch.clear();
+        im.loop_continued = false;
+        return;
+    }
+    VertexBatch next;
+    std::size_t flush_count = 0;
+    carry_over(im.mode, im.batch, next, flush_count);
+    if (im.mode == PrimitiveMode::LineLoop && !im.loop_continued) {
+        im.loop_first = im.batch[0];
+        im.loop_continued = true;
+    }
+    im.batch.resize(flush_count);
+    run_pipeline(ctx, im.mode == PrimitiveMode::LineLoop ? PrimitiveMode::LineStrip : im.mode, im.batch);
+    im.batch.swap(next);
+}
+
+}  // namespace fixpipe::api

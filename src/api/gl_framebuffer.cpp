@@ -1,0 +1,82 @@
+// Whole-framebuffer entry points: glClear and glReadPixels.
+#include <algorithm>
+
+#include "api/api_support.hpp"
+#include "framebuffer/clear.hpp"
+#include "framebuffer/read_pixels.hpp"
+
+using namespace fixpipe;
+using fixpipe::api::context_outside_begin_end;
+using fixpipe::api::error;
+
+namespace {
+
+bool decode_pixel_format(GLenum format, PixelFormat& out) {
+    switch (format) {
+        case GL_RED: out = PixelFormat::Red; return true;
+        case GL_GREEN: out = PixelFormat::Green; return true;
+        case GL_BLUE: out = PixelFormat::Blue; return true;
+        case GL_ALPHA: out = PixelFormat::Alpha; return true;
+        case GL_RGB: out = PixelFormat::RGB; return true;
+        case GL_RGBA: out = PixelFormat::RGBA; return true;
+        case GL_BGR: out = PixelFormat::BGR; return true;
+        case GL_BGRA: out = PixelFormat::BGRA; return true;
+        case GL_LUMINANCE: out = PixelFormat::Luminance; return true;
+        case GL_LUMINANCE_ALPHA: out = PixelFormat::LuminanceAlpha; return true;
+        case GL_DEPTH_COMPONENT: out = PixelFormat::DepthComponent; return true;
+        default: return false;
+    }
+}
+
+bool decode_pixel_type(GLenum type, PixelType& out) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: out = PixelType::UnsignedByte; return true;
+        case GL_BYTE: out = PixelType::Byte; return true;
+        case GL_UNSIGNED_SHORT: out = PixelType::UnsignedShort; return true;
+        case GL_SHORT: out = PixelType::Short; return true;
+        case GL_UNSIGNED_INT: out = PixelType::UnsignedInt; return true;
+        case GL_INT: out = PixelType::Int; return true;
+        case GL_FLOAT: out = PixelType::Float; return true;
+        default: return false;
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
+    if (mask & ~known) return error(ctx, GL_INVALID_VALUE);
+    Framebuffer& fb = ctx->framebuffer;
+    ClearRegion r{0, 0, fb.width(), fb.height()};
+    if (ctx->scissor_enabled) {
+        const ScissorBox& b = ctx->scissor;
+        const long long h = fb.height();
+        r.x0 = static_cast<int>(std::clamp<long long>(b.x, 0, fb.width()));
+        r.x1 = static_cast<int>(std::clamp<long long>(static_cast<long long>(b.x) + b.width, 0, fb.width()));
+        r.y0 = static_cast<int>(std::clamp<long long>(h - (static_cast<long long>(b.y) + b.height), 0, h));
+        r.y1 = static_cast<int>(std::clamp<long long>(h - b.y, 0, h));
+    }
+    if (mask & GL_COLOR_BUFFER_BIT) clear_color(fb.color, r, ctx->color.clear_value, ctx->color.write_mask);
+    if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth.write_mask) clear_depth(fb.depth, r, ctx->depth.clear_value);
+}
+
+GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                                   GLvoid* pixels) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    PixelFormat f;
+    PixelType t;
+    if (!decode_pixel_format(format, f) || !decode_pixel_type(type, t)) return error(ctx, GL_INVALID_ENUM);
+    if (f == PixelFormat::DepthComponent && ctx->framebuffer.depth.format == DepthFormat::None)
+        return error(ctx, GL_INVALID_OPERATION);
+    if (!pixels || !ctx->framebuffer.color.pixels) return;
+    const PackLayout pack{ctx->pack.alignment, ctx->pack.row_length, ctx->pack.skip_pixels, ctx->pack.skip_rows};
+    read_pixels(ctx->framebuffer, x, y, width, height, f, t, pack, pixels);
+}
+
+}  // extern "C"

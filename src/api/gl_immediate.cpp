@@ -1,0 +1,143 @@
+// Immediate mode (GL 1.5 section 2.6-2.7): glBegin/glEnd and the current vertex attributes.
+// glVertex appends the vertex with the current attributes to the context's batch; a full batch or
+// glEnd sends it down the pipeline.
+#include <cstdint>
+
+#include "api/api_support.hpp"
+
+using namespace fixpipe;
+using fixpipe::api::context;
+using fixpipe::api::context_outside_begin_end;
+using fixpipe::api::error;
+
+namespace {
+
+// Integer colour and normal components to float, GL 1.5 table 2.9 (signed types map 2c+1).
+float to_float(GLfloat v) { return v; }
+float to_float(GLdouble v) { return static_cast<float>(v); }
+float to_float(GLubyte v) { return static_cast<float>(v) / 255.0f; }
+float to_float(GLbyte v) { return (2.0f * v + 1.0f) * (1.0f / 255.0f); }
+float to_float(GLushort v) { return static_cast<float>(v) * (1.0f / 65535.0f); }
+float to_float(GLshort v) { return (2.0f * v + 1.0f) * (1.0f / 65535.0f); }
+float to_float(GLuint v) { return static_cast<float>(v * (1.0 / 4294967295.0)); }
+float to_float(GLint v) { return static_cast<float>((2.0 * v + 1.0) * (1.0 / 4294967295.0)); }
+
+// Positions and texture coordinates convert integers by value.
+template <class T>
+float value(T v) { return static_cast<float>(v); }
+
+void emit_vertex(float x, float y, float z, float w) {
+    Context* ctx = context();
+    if (!ctx) return;
+    ImmediateState& im = ctx->immediate;
+    // Outside glBegin/glEnd a glVertex has no effect (GL 1.5 section 2.6.3 leaves it undefined).
+    if (!im.inside_begin_end) return;
+    const CurrentAttributes& cur = ctx->current;
+    im.batch.push_back(SubmittedVertex{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag});
+    if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
+}
+
+void set_color(float r, float g, float b, float a) {
+    if (Context* ctx = context()) ctx->current.color = {r, g, b, a};
+}
+
+void set_normal(float x, float y, float z) {
+    if (Context* ctx = context()) ctx->current.normal = {x, y, z};
+}
+
+void set_texcoord(float s, float t, float r, float q) {
+    if (Context* ctx = context()) ctx->current.texcoord[0] = {s, t, r, q};
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI void GLAPIENTRY glBegin(GLenum mode) {
+    Context* ctx = context();
+    if (!ctx) return;
+    if (ctx->immediate.inside_begin_end) return error(ctx, GL_INVALID_OPERATION);
+    if (mode > GL_POLYGON) return error(ctx, GL_INVALID_ENUM);
+    ctx->immediate.inside_begin_end = true;
+    ctx->immediate.mode = static_cast<PrimitiveMode>(mode);
+    ctx->immediate.batch.clear();
+    ctx->immediate.loop_continued = false;
+}
+
+GLAPI void GLAPIENTRY glEnd(void) {
+    Context* ctx = context();
+    if (!ctx) return;
+    if (!ctx->immediate.inside_begin_end) return error(ctx, GL_INVALID_OPERATION);
+    fixpipe::api::flush_immediate(*ctx, true);
+    ctx->immediate.inside_begin_end = false;
+}
+
+GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag) {
+    if (Context* ctx = context()) ctx->current.edge_flag = flag != GL_FALSE;
+}
+GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { if (flag) glEdgeFlag(*flag); }
+
+// glVertex{2,3,4}{s,i,f,d}[v]
+#define FIXPIPE_VERTEX(suffix, T)                                                                            \
+    GLAPI void GLAPIENTRY glVertex2##suffix(T x, T y) { emit_vertex(value(x), value(y), 0.0f, 1.0f); }       \
+    GLAPI void GLAPIENTRY glVertex3##suffix(T x, T y, T z) { emit_vertex(value(x), value(y), value(z), 1.0f); } \
+    GLAPI void GLAPIENTRY glVertex4##suffix(T x, T y, T z, T w) {                                            \
+        emit_vertex(value(x), value(y), value(z), value(w));                                                 \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glVertex2##suffix##v(const T* v) { if (v) glVertex2##suffix(v[0], v[1]); }          \
+    GLAPI void GLAPIENTRY glVertex3##suffix##v(const T* v) { if (v) glVertex3##suffix(v[0], v[1], v[2]); }    \
+    GLAPI void GLAPIENTRY glVertex4##suffix##v(const T* v) { if (v) glVertex4##suffix(v[0], v[1], v[2], v[3]); }
+FIXPIPE_VERTEX(s, GLshort)
+FIXPIPE_VERTEX(i, GLint)
+FIXPIPE_VERTEX(f, GLfloat)
+FIXPIPE_VERTEX(d, GLdouble)
+#undef FIXPIPE_VERTEX
+
+// glColor{3,4}{b,s,i,f,d,ub,us,ui}[v]
+#define FIXPIPE_COLOR(suffix, T)                                                                             \
+    GLAPI void GLAPIENTRY glColor3##suffix(T r, T g, T b) { set_color(to_float(r), to_float(g), to_float(b), 1.0f); } \
+    GLAPI void GLAPIENTRY glColor4##suffix(T r, T g, T b, T a) {                                             \
+        set_color(to_float(r), to_float(g), to_float(b), to_float(a));                                       \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glColor3##suffix##v(const T* v) { if (v) glColor3##suffix(v[0], v[1], v[2]); }      \
+    GLAPI void GLAPIENTRY glColor4##suffix##v(const T* v) { if (v) glColor4##suffix(v[0], v[1], v[2], v[3]); }
+FIXPIPE_COLOR(b, GLbyte)
+FIXPIPE_COLOR(s, GLshort)
+FIXPIPE_COLOR(i, GLint)
+FIXPIPE_COLOR(f, GLfloat)
+FIXPIPE_COLOR(d, GLdouble)
+FIXPIPE_COLOR(ub, GLubyte)
+FIXPIPE_COLOR(us, GLushort)
+FIXPIPE_COLOR(ui, GLuint)
+#undef FIXPIPE_COLOR
+
+// glNormal3{b,s,i,f,d}[v]
+#define FIXPIPE_NORMAL(suffix, T)                                                                            \
+    GLAPI void GLAPIENTRY glNormal3##suffix(T x, T y, T z) { set_normal(to_float(x), to_float(y), to_float(z)); } \
+    GLAPI void GLAPIENTRY glNormal3##suffix##v(const T* v) { if (v) glNormal3##suffix(v[0], v[1], v[2]); }
+FIXPIPE_NORMAL(b, GLbyte)
+FIXPIPE_NORMAL(s, GLshort)
+FIXPIPE_NORMAL(i, GLint)
+FIXPIPE_NORMAL(f, GLfloat)
+FIXPIPE_NORMAL(d, GLdouble)
+#undef FIXPIPE_NORMAL
+
+// glTexCoord{1,2,3,4}{s,i,f,d}[v]: unit 0's current texture coordinates.
+#define FIXPIPE_TEXCOORD(suffix, T)                                                                          \
+    GLAPI void GLAPIENTRY glTexCoord1##suffix(T s) { set_texcoord(value(s), 0.0f, 0.0f, 1.0f); }              \
+    GLAPI void GLAPIENTRY glTexCoord2##suffix(T s, T t) { set_texcoord(value(s), value(t), 0.0f, 1.0f); }     \
+    GLAPI void GLAPIENTRY glTexCoord3##suffix(T s, T t, T r) { set_texcoord(value(s), value(t), value(r), 1.0f); } \
+    GLAPI void GLAPIENTRY glTexCoord4##suffix(T s, T t, T r, T q) {                                          \
+        set_texcoord(value(s), value(t), value(r), value(q));                                                \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glTexCoord1##suffix##v(const T* v) { if (v) glTexCoord1##suffix(v[0]); }            \
+    GLAPI void GLAPIENTRY glTexCoord2##suffix##v(const T* v) { if (v) glTexCoord2##suffix(v[0], v[1]); }      \
+    GLAPI void GLAPIENTRY glTexCoord3##suffix##v(const T* v) { if (v) glTexCoord3##suffix(v[0], v[1], v[2]); } \
+    GLAPI void GLAPIENTRY glTexCoord4##suffix##v(const T* v) { if (v) glTexCoord4##suffix(v[0], v[1], v[2], v[3]); }
+FIXPIPE_TEXCOORD(s, GLshort)
+FIXPIPE_TEXCOORD(i, GLint)
+FIXPIPE_TEXCOORD(f, GLfloat)
+FIXPIPE_TEXCOORD(d, GLdouble)
+#undef FIXPIPE_TEXCOORD
+
+}  // extern "C"

@@ -1,0 +1,244 @@
+// State-setting entry points: capabilities, rasterization, depth, colour, scissor, viewport,
+// hints, pixel storage. Each validates its arguments, records typed state, and does nothing else.
+#include <algorithm>
+#include <cmath>
+
+#include "api/api_support.hpp"
+
+using namespace fixpipe;
+using fixpipe::api::context;
+using fixpipe::api::context_outside_begin_end;
+using fixpipe::api::error;
+
+namespace fixpipe::api {
+
+// The boolean a capability enum controls, or null for an unknown capability.
+bool* capability(Context& ctx, GLenum cap) {
+    switch (cap) {
+        case GL_DEPTH_TEST: return &ctx.depth.test_enabled;
+        case GL_CULL_FACE: return &ctx.raster.cull_enabled;
+        case GL_SCISSOR_TEST: return &ctx.scissor_enabled;
+        case GL_DITHER: return &ctx.color.dither;
+        case GL_NORMALIZE: return &ctx.normalize;
+        case GL_RESCALE_NORMAL: return &ctx.rescale_normal;
+        case GL_POINT_SMOOTH: return &ctx.raster.point_smooth;
+        case GL_LINE_SMOOTH: return &ctx.raster.line_smooth;
+        case GL_POLYGON_SMOOTH: return &ctx.raster.polygon_smooth;
+        case GL_LIGHTING: return &ctx.lighting_enabled;
+        case GL_TEXTURE_1D: return &ctx.texture_1d_enabled;
+        case GL_TEXTURE_2D: return &ctx.texture_2d_enabled;
+        case GL_BLEND: return &ctx.blend_enabled;
+        case GL_ALPHA_TEST: return &ctx.alpha_test_enabled;
+        case GL_STENCIL_TEST: return &ctx.stencil_test_enabled;
+        case GL_FOG: return &ctx.fog_enabled;
+        case GL_COLOR_MATERIAL: return &ctx.color_material_enabled;
+        case GL_POLYGON_OFFSET_FILL: return &ctx.polygon_offset_fill;
+        case GL_POLYGON_OFFSET_LINE: return &ctx.polygon_offset_line;
+        case GL_POLYGON_OFFSET_POINT: return &ctx.polygon_offset_point;
+        default: return nullptr;
+    }
+}
+
+}  // namespace fixpipe::api
+
+namespace {
+
+void set_capability(GLenum cap, bool value) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    bool* flag = fixpipe::api::capability(*ctx, cap);
+    if (!flag) return error(ctx, GL_INVALID_ENUM);
+    *flag = value;
+}
+
+bool decode_compare(GLenum func, CompareFunc& out) {
+    if (func < GL_NEVER || func > GL_ALWAYS) return false;
+    out = static_cast<CompareFunc>(func - GL_NEVER);
+    return true;
+}
+
+bool decode_face(GLenum face, FaceSet& out) {
+    switch (face) {
+        case GL_FRONT: out = FaceSet::Front; return true;
+        case GL_BACK: out = FaceSet::Back; return true;
+        case GL_FRONT_AND_BACK: out = FaceSet::FrontAndBack; return true;
+        default: return false;
+    }
+}
+
+double clamp01(double v) { return std::isnan(v) ? 0.0 : std::clamp(v, 0.0, 1.0); }
+float clamp01f(float v) { return std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f); }
+
+void set_pixel_store(GLenum pname, double value) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    const bool is_pack = pname >= GL_PACK_SWAP_BYTES && pname <= GL_PACK_ALIGNMENT;
+    const bool is_unpack = pname >= GL_UNPACK_SWAP_BYTES && pname <= GL_UNPACK_ALIGNMENT;
+    PixelStoreState* ps = is_pack ? &ctx->pack : is_unpack ? &ctx->unpack : nullptr;
+    if (pname == GL_PACK_IMAGE_HEIGHT || pname == GL_PACK_SKIP_IMAGES) ps = &ctx->pack;
+    if (pname == GL_UNPACK_IMAGE_HEIGHT || pname == GL_UNPACK_SKIP_IMAGES) ps = &ctx->unpack;
+    if (!ps) return error(ctx, GL_INVALID_ENUM);
+    const int v = static_cast<int>(std::lround(value));
+    switch (pname) {
+        case GL_PACK_SWAP_BYTES: case GL_UNPACK_SWAP_BYTES: ps->swap_bytes = value != 0; return;
+        case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST: ps->lsb_first = value != 0; return;
+        case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
+            if (v != 1 && v != 2 && v != 4 && v != 8) return error(ctx, GL_INVALID_VALUE);
+            ps->alignment = v;
+            return;
+        default: break;
+    }
+    if (v < 0) return error(ctx, GL_INVALID_VALUE);
+    switch (pname) {
+        case GL_PACK_ROW_LENGTH: case GL_UNPACK_ROW_LENGTH: ps->row_length = v; return;
+        case GL_PACK_SKIP_PIXELS: case GL_UNPACK_SKIP_PIXELS: ps->skip_pixels = v; return;
+        case GL_PACK_SKIP_ROWS: case GL_UNPACK_SKIP_ROWS: ps->skip_rows = v; return;
+        case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT: ps->image_height = v; return;
+        case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES: ps->skip_images = v; return;
+        default: return error(ctx, GL_INVALID_ENUM);
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+GLAPI void GLAPIENTRY glEnable(GLenum cap) { set_capability(cap, true); }
+GLAPI void GLAPIENTRY glDisable(GLenum cap) { set_capability(cap, false); }
+
+GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return GL_FALSE;
+    bool* flag = fixpipe::api::capability(*ctx, cap);
+    if (!flag) {
+        error(ctx, GL_INVALID_ENUM);
+        return GL_FALSE;
+    }
+    return *flag ? GL_TRUE : GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glShadeModel(GLenum mode) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (mode == GL_FLAT) ctx->raster.shade_model = ShadeModel::Flat;
+    else if (mode == GL_SMOOTH) ctx->raster.shade_model = ShadeModel::Smooth;
+    else error(ctx, GL_INVALID_ENUM);
+}
+
+GLAPI void GLAPIENTRY glFrontFace(GLenum mode) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (mode == GL_CCW) ctx->raster.front_face_ccw = true;
+    else if (mode == GL_CW) ctx->raster.front_face_ccw = false;
+    else error(ctx, GL_INVALID_ENUM);
+}
+
+GLAPI void GLAPIENTRY glCullFace(GLenum mode) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    FaceSet f;
+    if (!decode_face(mode, f)) return error(ctx, GL_INVALID_ENUM);
+    ctx->raster.cull_face = f;
+}
+
+GLAPI void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    FaceSet f;
+    PolygonMode m;
+    if (!decode_face(face, f)) return error(ctx, GL_INVALID_ENUM);
+    switch (mode) {
+        case GL_POINT: m = PolygonMode::Point; break;
+        case GL_LINE: m = PolygonMode::Line; break;
+        case GL_FILL: m = PolygonMode::Fill; break;
+        default: return error(ctx, GL_INVALID_ENUM);
+    }
+    if (f != FaceSet::Back) ctx->raster.polygon_mode_front = m;
+    if (f != FaceSet::Front) ctx->raster.polygon_mode_back = m;
+}
+
+GLAPI void GLAPIENTRY glPointSize(GLfloat size) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (!(size > 0.0f)) return error(ctx, GL_INVALID_VALUE);
+    ctx->raster.point_size = size;
+}
+
+GLAPI void GLAPIENTRY glLineWidth(GLfloat width) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (!(width > 0.0f)) return error(ctx, GL_INVALID_VALUE);
+    ctx->raster.line_width = width;
+}
+
+GLAPI void GLAPIENTRY glDepthFunc(GLenum func) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    CompareFunc f;
+    if (!decode_compare(func, f)) return error(ctx, GL_INVALID_ENUM);
+    ctx->depth.func = f;
+}
+
+GLAPI void GLAPIENTRY glDepthMask(GLboolean flag) {
+    if (Context* ctx = context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
+}
+
+GLAPI void GLAPIENTRY glClearDepth(GLclampd depth) {
+    if (Context* ctx = context_outside_begin_end()) ctx->depth.clear_value = clamp01(depth);
+}
+
+GLAPI void GLAPIENTRY glDepthRange(GLclampd near_val, GLclampd far_val) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    ctx->depth.range_near = clamp01(near_val);
+    ctx->depth.range_far = clamp01(far_val);
+}
+
+GLAPI void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    if (Context* ctx = context_outside_begin_end()) ctx->color.clear_value = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
+}
+
+GLAPI void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    if (Context* ctx = context_outside_begin_end()) ctx->color.write_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
+}
+
+GLAPI void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    ctx->scissor = {x, y, width, height};
+}
+
+GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    // Sizes clamp to GL_MAX_VIEWPORT_DIMS; the origin to Mesa's viewport bounds, which keeps
+    // window coordinates inside the rasterizer's fixed-point range.
+    const int bound = limits::kMaxViewportDim;
+    ctx->viewport = {std::clamp(x, -bound, bound - 1), std::clamp(y, -bound, bound - 1), std::min(width, bound),
+                     std::min(height, bound)};
+}
+
+GLAPI void GLAPIENTRY glHint(GLenum target, GLenum mode) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return error(ctx, GL_INVALID_ENUM);
+    switch (target) {
+        case GL_PERSPECTIVE_CORRECTION_HINT: ctx->hints.perspective_correction = mode; break;
+        case GL_POINT_SMOOTH_HINT: ctx->hints.point_smooth = mode; break;
+        case GL_LINE_SMOOTH_HINT: ctx->hints.line_smooth = mode; break;
+        case GL_POLYGON_SMOOTH_HINT: ctx->hints.polygon_smooth = mode; break;
+        case GL_FOG_HINT: ctx->hints.fog = mode; break;
+        default: error(ctx, GL_INVALID_ENUM);
+    }
+}
+
+GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) { set_pixel_store(pname, param); }
+GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) { set_pixel_store(pname, param); }
+
+// Rendering is synchronous: by the time a draw call returns, its pixels are in the caller's buffer.
+GLAPI void GLAPIENTRY glFlush(void) { (void)context_outside_begin_end(); }
+GLAPI void GLAPIENTRY glFinish(void) { (void)context_outside_begin_end(); }
+
+}  // extern "C"

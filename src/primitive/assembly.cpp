@@ -1,0 +1,213 @@
+#include "primitive/assembly.hpp"
+
+#include "primitive/clip.hpp"
+#include "raster/line_point.hpp"
+
+namespace fixpipe {
+
+namespace {
+
+// Edge-flag bits of a triangle: bit k set when edge k -> k+1 is a boundary edge to draw in
+// polygon mode LINE (and its start vertex a point in mode POINT).
+constexpr unsigned kEdge01 = 1, kEdge12 = 2, kEdge20 = 4, kAllEdges = 7;
+
+class PrimitiveRasterizer {
+public:
+    PrimitiveRasterizer(const PrimitiveState& s, std::vector<PipelineVertex>& v)
+        : s_(s), v_(v), sink_{&s.fragment} {
+        tri_.varying_count = s.varying_count;
+        tri_.cull = s.cull;
+        tri_.front_face_ccw = s.front_face_ccw;
+        unfilled_ = s.front_mode != PolygonMode::Fill || s.back_mode != PolygonMode::Fill;
+    }
+
+    bool unfilled() const { return unfilled_; }
+
+    // Triangle (i0, i1, i2); its provoking vertex is always the third, i2, by construction of the
+    // decompositions below. `edges` says which edges are polygon boundaries.
+    void triangle(int i0, int i1, int i2, unsigned edges) {
+        PipelineVertex a = v_[i0], b = v_[i1], c = v_[i2];
+        a.edge_flag = a.edge_flag && (edges & kEdge01);
+        b.edge_flag = b.edge_flag && (edges & kEdge12);
+        c.edge_flag = c.edge_flag && (edges & kEdge20);
+        const std::uint8_t any = a.clip_mask | b.clip_mask | c.clip_mask;
+        if (any & kClipInvalid) return;
+        if (a.clip_mask & b.clip_mask & c.clip_mask) return;  // wholly outside one plane
+        const float* flat = s_.flat_shading ? v_[i2].varying : nullptr;
+        if (!any) {
+            window_triangle(a, b, c, flat, true, true);
+            return;
+        }
+        ClippedPolygon poly;
+        clip_triangle(a, b, c, any, s_.varying_count, s_.viewport, poly);
+        // Fan from vertex 0 (the provoking vertex), in the order Mesa's clipper emits.
+        for (int i = 2; i < poly.count; ++i)
+            window_triangle(poly.v[i - 1], poly.v[i], poly.v[0], flat, i == 2, i == poly.count - 1);
+    }
+
+    void line(int i0, int i1) {
+        const PipelineVertex& a = v_[i0];
+        const PipelineVertex& b = v_[i1];
+        const std::uint8_t any = a.clip_mask | b.clip_mask;
+        if (any & kClipInvalid) return;
+        if (a.clip_mask & b.clip_mask) return;
+        raster::LineOptions opt;
+        opt.varying_count = s_.varying_count;
+        opt.flat_varyings = s_.flat_shading ? b.varying : nullptr;  // lines: the second vertex
+        opt.width = s_.line_width;
+        if (!any) {
+            raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
+            return;
+        }
+        PipelineVertex ca, cb;
+        if (clip_line(a, b, s_.varying_count, s_.viewport, ca, cb))
+            raster::rasterize_line(ca, cb, s_.clip_rect, opt, sink_);
+    }
+
+    void point(int i) {
+        const PipelineVertex& v = v_[i];
+        if (v.clip_mask) return;  // a point outside the view volume is discarded whole
+        raster::PointOptions opt;
+        opt.varying_count = s_.varying_count;
+        opt.size = s_.point_size;
+        raster::rasterize_point(v, s_.clip_rect, opt, sink_);
+    }
+
+private:
+    // A triangle in window coordinates. first_in_fan / last_in_fan tell which of the fan's
+    // closing edges are boundary edges of the clipped polygon (for unfilled modes).
+    void window_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, const float* flat,
+                         bool first_in_fan, bool last_in_fan) {
+        raster::TriangleOptions opt = tri_;
+        opt.flat_varyings = flat;
+        if (!unfilled_) {
+            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            return;
+        }
+        // Unfilled modes decide facing in float on window coordinates, as Mesa's draw stages do.
+        const float dx01 = a.window[0] - b.window[0], dy01 = a.window[1] - b.window[1];
+        const float dx20 = c.window[0] - a.window[0], dy20 = c.window[1] - a.window[1];
+        const float area = dx01 * dy20 - dx20 * dy01;
+        if (!(area != 0.0f)) return;
+        const bool front = (area > 0.0f) == s_.front_face_ccw;
+        if (s_.cull == raster::CullMode::FrontAndBack || (s_.cull == raster::CullMode::Front && front) ||
+            (s_.cull == raster::CullMode::Back && !front))
+            return;
+        const PolygonMode mode = front ? s_.front_mode : s_.back_mode;
+        if (mode == PolygonMode::Fill) {
+            opt.cull = raster::CullMode::None;
+            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            return;
+        }
+        // In a fan (a, b, c) = (p[i-1], p[i], p[0]): a->b is a polygon edge; b->c only for the last
+        // triangle; c->a only for the first.
+        const bool draw_ab = a.edge_flag, draw_bc = last_in_fan && b.edge_flag, draw_ca = first_in_fan && c.edge_flag;
+        if (mode == PolygonMode::Line) {
+            raster::LineOptions lo;
+            lo.varying_count = s_.varying_count;
+            lo.flat_varyings = flat;
+            lo.width = s_.line_width;
+            if (draw_ab) raster::rasterize_line(a, b, s_.clip_rect, lo, sink_);
+            if (draw_bc) raster::rasterize_line(b, c, s_.clip_rect, lo, sink_);
+            if (draw_ca) raster::rasterize_line(c, a, s_.clip_rect, lo, sink_);
+        } else {
+            raster::PointOptions po;
+            po.varying_count = s_.varying_count;
+            po.size = s_.point_size;
+            if (draw_ab) raster::rasterize_point(flat_copy(a, flat), s_.clip_rect, po, sink_);
+            if (draw_bc) raster::rasterize_point(flat_copy(b, flat), s_.clip_rect, po, sink_);
+            if (draw_ca) raster::rasterize_point(flat_copy(c, flat), s_.clip_rect, po, sink_);
+        }
+    }
+
+    PipelineVertex flat_copy(const PipelineVertex& v, const float* flat) const {
+        PipelineVertex out = v;
+        if (flat)
+            for (int k = 0; k < s_.varying_count; ++k) out.varying[k] = flat[k];
+        return out;
+    }
+
+    const PrimitiveState& s_;
+    std::vector<PipelineVertex>& v_;
+    FragmentSink sink_;
+    raster::TriangleOptions tri_;
+    bool unfilled_ = false;
+};
+
+}  // namespace
+
+void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineVertex>& v) {
+    const int n = static_cast<int>(v.size());
+    bool any_clipped = false;
+    for (PipelineVertex& pv : v) {
+        if (pv.clip_mask == 0) s.viewport.project(pv);
+        else any_clipped = true;
+    }
+    PrimitiveRasterizer r(s, v);
+    // Quads: which diagonal (rules section 2).
+    const bool direct_quads = !s.indexed && !s.flat_shading && !any_clipped && !r.unfilled();
+
+    switch (mode) {
+        case PrimitiveMode::Points:
+            for (int i = 0; i < n; ++i) r.point(i);
+            break;
+        case PrimitiveMode::Lines:
+            for (int i = 0; i + 1 < n; i += 2) r.line(i, i + 1);
+            break;
+        case PrimitiveMode::LineStrip:
+            for (int i = 0; i + 1 < n; ++i) r.line(i, i + 1);
+            break;
+        case PrimitiveMode::LineLoop:
+            for (int i = 0; i + 1 < n; ++i) r.line(i, i + 1);
+            if (n >= 2) r.line(n - 1, 0);
+            break;
+        case PrimitiveMode::Triangles:
+            for (int i = 0; i + 2 < n; i += 3) r.triangle(i, i + 1, i + 2, kAllEdges);
+            break;
+        case PrimitiveMode::TriangleStrip:
+            // Odd triangles swap their first two vertices to keep the winding; edge flags do not
+            // apply to strips and fans.
+            for (int i = 0; i + 2 < n; ++i) {
+                if (i & 1) r.triangle(i + 1, i, i + 2, kAllEdges);
+                else r.triangle(i, i + 1, i + 2, kAllEdges);
+            }
+            break;
+        case PrimitiveMode::TriangleFan:
+            for (int i = 0; i + 2 < n; ++i) r.triangle(0, i + 1, i + 2, kAllEdges);
+            break;
+        case PrimitiveMode::Quads:
+            for (int i = 0; i + 3 < n; i += 4) {
+                if (direct_quads) {
+                    r.triangle(i, i + 1, i + 2, kEdge01 | kEdge12);
+                    r.triangle(i, i + 2, i + 3, kEdge12 | kEdge20);
+                } else {
+                    r.triangle(i, i + 1, i + 3, kEdge01 | kEdge20);
+                    r.triangle(i + 1, i + 2, i + 3, kEdge01 | kEdge12);
+                }
+            }
+            break;
+        case PrimitiveMode::QuadStrip:
+            // Quad (i+2, i, i+1, i+3) keeps GL's winding with the provoking vertex i+3 last.
+            for (int i = 0; i + 3 < n; i += 2) {
+                if (direct_quads) {
+                    r.triangle(i + 2, i, i + 1, kEdge01 | kEdge12);
+                    r.triangle(i + 2, i + 1, i + 3, kEdge12 | kEdge20);
+                } else {
+                    r.triangle(i + 2, i, i + 3, kEdge01 | kEdge20);
+                    r.triangle(i, i + 1, i + 3, kEdge01 | kEdge12);
+                }
+            }
+            break;
+        case PrimitiveMode::Polygon:
+            // Triangles (i+1, i+2, 0): vertex 0, GL's provoking vertex for polygons, comes last.
+            for (int i = 0; i + 2 < n; ++i) {
+                unsigned edges = kEdge01;
+                if (i + 3 == n) edges |= kEdge12;
+                if (i == 0) edges |= kEdge20;
+                r.triangle(i + 1, i + 2, 0, edges);
+            }
+            break;
+    }
+}
+
+}  // namespace fixpipe

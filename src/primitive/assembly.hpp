@@ -1,0 +1,39 @@
+// Primitive assembly: a batch of processed vertices and a GL primitive mode become points, line
+// segments and triangles, each with its provoking vertex (rules section 2), and go on through
+// clipping, culling and rasterization.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "fragment/fragment_ops.hpp"
+#include "primitive/viewport.hpp"
+#include "raster/raster_common.hpp"
+#include "raster/triangle.hpp"
+#include "state/gl_types.hpp"
+#include "vertex/pipeline_vertex.hpp"
+
+namespace fixpipe {
+
+// Everything the primitive and raster stages need, decoded once per batch.
+struct PrimitiveState {
+    ViewportTransform viewport;
+    raster::PixelRect clip_rect;
+    int varying_count = 4;
+    bool flat_shading = false;
+    bool front_face_ccw = true;
+    raster::CullMode cull = raster::CullMode::None;
+    PolygonMode front_mode = PolygonMode::Fill, back_mode = PolygonMode::Fill;
+    float point_size = 1.0f, line_width = 1.0f;
+    // Non-indexed glBegin/glDrawArrays draws of quads take the (0,1,2),(0,2,3) diagonal when the
+    // batch goes straight to the rasterizer; indexed draws and batches that need the clipper take
+    // (0,1,3),(1,2,3) (rules section 2).
+    bool indexed = false;
+    FragmentState fragment;
+};
+
+// Send vertices [0, count) of `vertices` (already through the vertex stage, window coordinates
+// not yet computed) down the pipeline as primitives of `mode`.
+void assemble_and_draw(const PrimitiveState& state, PrimitiveMode mode, std::vector<PipelineVertex>& vertices);
+
+}  // namespace fixpipe

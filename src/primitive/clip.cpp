@@ -1,0 +1,95 @@
+#include "primitive/clip.hpp"
+
+#include <algorithm>
+#include <bit>
+
+namespace fixpipe {
+
+namespace {
+
+// Plane i as (a, b, c, d): inside when a*x + b*y + c*z + d*w >= 0. Same order as ClipBits.
+constexpr float kPlanes[6][4] = {
+    {-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1},
+};
+
+float clip_distance(const PipelineVertex& v, int plane) {
+    const float* p = kPlanes[plane];
+    return v.clip[0] * p[0] + v.clip[1] * p[1] + v.clip[2] * p[2] + v.clip[3] * p[3];
+}
+
+bool different_signs(float a, float b) { return a * b <= 0.0f && a - b != 0.0f; }
+
+// dst = out + t * (in - out) for the position and every varying, then project.
+void interpolate(PipelineVertex& dst, float t, const PipelineVertex& out, const PipelineVertex& in, int nv,
+                 const ViewportTransform& vp) {
+    for (int i = 0; i < 4; ++i) dst.clip[i] = out.clip[i] + t * (in.clip[i] - out.clip[i]);
+    for (int k = 0; k < nv; ++k) dst.varying[k] = out.varying[k] + t * (in.varying[k] - out.varying[k]);
+    dst.clip_mask = 0;
+    vp.project(dst);
+}
+
+}  // namespace
+
+void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint8_t mask,
+                   int nv, const ViewportTransform& vp, ClippedPolygon& result) {
+    // Two vertex lists ping-pong between planes; each holds copies, since new vertices are made.
+    PipelineVertex lists[2][kMaxClippedVertices + 1];
+    int n = 3;
+    lists[0][0] = c;
+    lists[0][1] = a;
+    lists[0][2] = b;
+    int in = 0;
+    while (mask && n >= 3) {
+        const int plane = std::countr_zero(static_cast<unsigned>(mask));
+        mask &= static_cast<std::uint8_t>(~(1u << plane));
+        PipelineVertex* src = lists[in];
+        PipelineVertex* dst = lists[in ^ 1];
+        int out_count = 0;
+        src[n] = src[0];
+        const PipelineVertex* prev = &src[0];
+        float dp_prev = clip_distance(*prev, plane);
+        for (int i = 1; i <= n; ++i) {
+            const PipelineVertex& cur = src[i];
+            const float dp = clip_distance(cur, plane);
+            if (!(dp_prev < 0.0f)) dst[out_count++] = *prev;
+            if (different_signs(dp, dp_prev)) {
+                PipelineVertex& nv_out = dst[out_count++];
+                if (dp < 0.0f) {
+                    const float t = dp / (dp - dp_prev);  // leaving: t measured from the outside vertex
+                    interpolate(nv_out, t, cur, *prev, nv, vp);
+                    nv_out.edge_flag = false;  // no visible edge along a frustum plane
+                } else {
+                    const float t = dp_prev / (dp_prev - dp);  // coming back in
+                    interpolate(nv_out, t, *prev, cur, nv, vp);
+                    nv_out.edge_flag = prev->edge_flag;
+                }
+            }
+            prev = &cur;
+            dp_prev = dp;
+        }
+        n = out_count;
+        in ^= 1;
+    }
+    result.count = n >= 3 ? n : 0;
+    for (int i = 0; i < result.count; ++i) result.v[i] = lists[in][i];
+}
+
+bool clip_line(const PipelineVertex& a, const PipelineVertex& b, int nv, const ViewportTransform& vp,
+               PipelineVertex& out_a, PipelineVertex& out_b) {
+    float t0 = 0.0f, t1 = 0.0f;
+    const std::uint8_t mask = a.clip_mask | b.clip_mask;
+    for (int plane = 0; plane < 6; ++plane) {
+        if (!(mask & (1u << plane))) continue;
+        const float dp0 = clip_distance(a, plane), dp1 = clip_distance(b, plane);
+        if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
+        if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
+        if (t0 + t1 >= 1.0f) return false;
+    }
+    out_a = a;
+    out_b = b;
+    if (a.clip_mask) interpolate(out_a, t0, a, b, nv, vp);
+    if (b.clip_mask) interpolate(out_b, t1, b, a, nv, vp);
+    return true;
+}
+
+}  // namespace fixpipe

@@ -1,0 +1,29 @@
+// Aliased lines and points: coverage from the llvmpipe rules in line_rules / point_rules, then
+// the same fragment spans as triangles.
+#pragma once
+
+#include "fragment/fragment_ops.hpp"
+#include "raster/raster_common.hpp"
+#include "vertex/pipeline_vertex.hpp"
+
+namespace fixpipe::raster {
+
+struct LineOptions {
+    int varying_count = 4;
+    const float* flat_varyings = nullptr;  // flat shading: the provoking vertex's varyings
+    float width = 1.0f;
+};
+
+// Window-space segment a -> b (the first pixel is drawn, the last is not, as the diamond-exit
+// rule says).
+void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip, const LineOptions& opt,
+                    const FragmentSink& sink);
+
+struct PointOptions {
+    int varying_count = 4;
+    float size = 1.0f;
+};
+
+void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const FragmentSink& sink);
+
+}  // namespace fixpipe::raster

@@ -1,0 +1,25 @@
+// Shared vocabulary of the rasterizers: the clip rectangle and attribute planes.
+#pragma once
+
+#include <cstdint>
+
+namespace fixpipe::raster {
+
+// Half-open pixel rectangle [x0, x1) x [y0, y1) in top-down rows: scissor ∩ framebuffer.
+struct PixelRect { int x0 = 0, y0 = 0, x1 = 0, y1 = 0; };
+
+// An attribute as a plane over the pixel grid, evaluated at pixel centres exactly as llvmpipe
+// does: a(px, py) = dady*py + (dadx*px + a0) (rules section 2; no fused multiply-add).
+struct AttributePlane {
+    float dadx = 0, dady = 0, a0 = 0;
+    float at(float px, float py) const { return dady * py + (dadx * px + a0); }
+};
+
+// Floor division for signed 64-bit integers (C++ division truncates toward zero).
+inline std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    std::int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+
+}  // namespace fixpipe::raster

@@ -1,0 +1,135 @@
+// The GL context: every piece of GL state fixpipe has, in typed form, plus the immediate-mode
+// vertex batch and the framebuffer. One context is current per thread.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "framebuffer/framebuffer.hpp"
+#include "state/gl_types.hpp"
+#include "state/limits.hpp"
+#include "state/matrix.hpp"
+#include "vertex/vertex_batch.hpp"
+
+namespace fixpipe {
+
+class MatrixStack {
+public:
+    explicit MatrixStack(int max_depth) : max_depth_(max_depth) { entries_.reserve(max_depth); entries_.push_back(Matrix{}); }
+    Matrix& top() { return entries_.back(); }
+    const Matrix& top() const { return entries_.back(); }
+    int depth() const { return static_cast<int>(entries_.size()); }
+    int max_depth() const { return max_depth_; }
+    bool push() { if (depth() >= max_depth_) return false; entries_.push_back(entries_.back()); return true; }
+    bool pop() { if (depth() <= 1) return false; entries_.pop_back(); return true; }
+
+private:
+    std::vector<Matrix> entries_;
+    int max_depth_;
+};
+
+struct Viewport { int x = 0, y = 0, width = 0, height = 0; };
+struct ScissorBox { int x = 0, y = 0, width = 0, height = 0; };
+
+struct PixelStoreState {
+    int alignment = 4, row_length = 0, skip_pixels = 0, skip_rows = 0, image_height = 0, skip_images = 0;
+    bool swap_bytes = false, lsb_first = false;
+};
+
+// Current vertex attributes (GL 1.5 table 6.5).
+struct CurrentAttributes {
+    std::array<float, 4> color{1, 1, 1, 1};
+    std::array<float, 3> normal{0, 0, 1};
+    std::array<std::array<float, 4>, limits::kTextureUnits> texcoord{{{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
+    bool edge_flag = true;
+};
+
+struct RasterState {
+    ShadeModel shade_model = ShadeModel::Smooth;
+    bool front_face_ccw = true;
+    bool cull_enabled = false;
+    FaceSet cull_face = FaceSet::Back;
+    PolygonMode polygon_mode_front = PolygonMode::Fill;
+    PolygonMode polygon_mode_back = PolygonMode::Fill;
+    float point_size = 1.0f;
+    float line_width = 1.0f;
+    bool point_smooth = false, line_smooth = false, polygon_smooth = false;
+};
+
+struct DepthState {
+    bool test_enabled = false;
+    CompareFunc func = CompareFunc::Less;
+    bool write_mask = true;
+    double clear_value = 1.0;
+    double range_near = 0.0, range_far = 1.0;
+};
+
+struct ColorState {
+    std::array<float, 4> clear_value{0, 0, 0, 0};
+    std::array<bool, 4> write_mask{true, true, true, true};
+    bool dither = true;  // accepted and ignored, as llvmpipe ignores it
+};
+
+struct HintState {
+    GLenum perspective_correction = GL_DONT_CARE, point_smooth = GL_DONT_CARE, line_smooth = GL_DONT_CARE,
+           polygon_smooth = GL_DONT_CARE, fog = GL_DONT_CARE;
+};
+
+// Immediate mode: what glBegin opened and the vertices collected so far.
+struct ImmediateState {
+    bool inside_begin_end = false;
+    PrimitiveMode mode = PrimitiveMode::Points;
+    VertexBatch batch;
+    // A GL_LINE_LOOP longer than one batch is drawn as strips; its first vertex closes it at glEnd.
+    bool loop_continued = false;
+    SubmittedVertex loop_first{};
+};
+
+struct Context {
+    Context(ColorFormat format, DepthFormat depth_format);
+
+    // Errors: the first error is kept until glGetError reads it.
+    GLenum error = GL_NO_ERROR;
+    void record_error(GLenum e) { if (error == GL_NO_ERROR) error = e; }
+
+    // Transformation state.
+    MatrixMode matrix_mode = MatrixMode::Modelview;
+    MatrixStack modelview{limits::kModelviewStackDepth};
+    MatrixStack projection{limits::kProjectionStackDepth};
+    std::array<MatrixStack, limits::kTextureUnits> texture_matrix{
+        MatrixStack{limits::kTextureStackDepth}, MatrixStack{limits::kTextureStackDepth},
+        MatrixStack{limits::kTextureStackDepth}, MatrixStack{limits::kTextureStackDepth}};
+    int active_texture = 0;
+    MatrixStack& current_matrix_stack();
+    Viewport viewport;
+    bool normalize = false, rescale_normal = false;
+
+    CurrentAttributes current;
+    ImmediateState immediate;
+    RasterState raster;
+    DepthState depth;
+    ColorState color;
+    bool scissor_enabled = false;
+    ScissorBox scissor;
+    HintState hints;
+    PixelStoreState pack, unpack;
+
+    // State a later feature will use, recorded now so glEnable/glIsEnabled round-trip.
+    bool lighting_enabled = false, texture_2d_enabled = false, texture_1d_enabled = false, blend_enabled = false,
+         alpha_test_enabled = false, stencil_test_enabled = false, fog_enabled = false, color_material_enabled = false,
+         polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
+
+    // Drawing surface.
+    ColorFormat color_format;
+    Framebuffer framebuffer;
+    bool ever_bound = false;  // the first OSMesaMakeCurrent sets viewport and scissor
+};
+
+// The context current on this thread, or null.
+Context* current_context();
+void set_current_context(Context* ctx);
+
+}  // namespace fixpipe

@@ -1,0 +1,43 @@
+#include "vertex/transform.hpp"
+
+#include <cmath>
+
+namespace fixpipe {
+
+void transform_position(const Matrix& mvp, const float obj[4], float clip[4]) {
+    const auto& m = mvp.m;
+    for (int r = 0; r < 4; ++r)
+        clip[r] = ((obj[0] * m[r] + obj[1] * m[4 + r]) + obj[2] * m[8 + r]) + obj[3] * m[12 + r];
+}
+
+std::uint8_t compute_clip_mask(const float c[4]) {
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]) || !std::isfinite(c[3]))
+        return kClipInvalid;
+    const float w = c[3];
+    if (w == 0.0f) return kClipInvalid;  // only (0,0,0,0) is "inside" with w = 0: no position
+    std::uint8_t mask = 0;
+    if (w - c[0] < 0.0f) mask |= kClipRight;
+    if (w + c[0] < 0.0f) mask |= kClipLeft;
+    if (w - c[1] < 0.0f) mask |= kClipTop;
+    if (w + c[1] < 0.0f) mask |= kClipBottom;
+    if (w + c[2] < 0.0f) mask |= kClipNear;
+    if (w - c[2] < 0.0f) mask |= kClipFar;
+    return mask;
+}
+
+static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std::vector<PipelineVertex>& out) {
+    out.resize(in.size());
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        const SubmittedVertex& s = in[i];
+        PipelineVertex& v = out[i];
+        transform_position(state.modelview_projection, s.position.data(), v.clip);
+        v.clip_mask = compute_clip_mask(v.clip);
+        // Unlit: the current colour, clamped to [0, 1] as GL 1.5 section 2.14.8 requires.
+        for (int c = 0; c < 4; ++c) v.varying[kVaryingColor + c] = clamp01(s.color[c]);
+        v.edge_flag = s.edge_flag;
+    }
+}
+
+}  // namespace fixpipe

@@ -1,0 +1,22 @@
+// Vertex stage: object coordinates to clip coordinates, the vertex colour, and clip codes.
+#pragma once
+
+#include <vector>
+
+#include "state/matrix.hpp"
+#include "vertex/pipeline_vertex.hpp"
+#include "vertex/vertex_batch.hpp"
+
+namespace fixpipe {
+
+struct VertexStageState {
+    Matrix modelview_projection;  // projection * modelview, computed once per batch
+};
+
+// clip = ((x*c0 + y*c1) + z*c2) + w*c3 with the columns c of the MVP matrix (rules section 6).
+void transform_position(const Matrix& mvp, const float obj[4], float clip[4]);
+std::uint8_t compute_clip_mask(const float clip[4]);
+
+void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std::vector<PipelineVertex>& out);
+
+}  // namespace fixpipe

@@ -1,0 +1,19 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# Unit tests of the stages (C++, against the internals).
+file(GLOB FIXPIPE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(fixpipe-unit-tests ${FIXPIPE_UNIT_TESTS})
+target_link_libraries(fixpipe-unit-tests PRIVATE fixpipe_internal doctest::doctest)
+doctest_discover_tests(fixpipe-unit-tests)
+
+# C programs against the public API only (GL/GLU/OSMesa), end to end.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/api/CMakeLists.txt)
+  add_subdirectory(api)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
+  add_subdirectory(scenes)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
+  add_subdirectory(install)
+endif()
