@@ -36,7 +36,7 @@ PrimitiveState primitive_state(Context& ctx) {
         r.y1 = std::min<long long>(r.y1, static_cast<long long>(fb_h) - b.y);
     }
     s.clip_rect = r;
-    s.varying_count = 4;
+    s.varyings.add(kVaryingColor, 4);
     s.flat_shading = ctx.raster.shade_model == ShadeModel::Flat;
     s.front_face_ccw = ctx.raster.front_face_ccw;
     s.cull = cull_mode(ctx.raster);
@@ -88,6 +88,7 @@ void carry_over(PrimitiveMode mode, VertexBatch& batch, VertexBatch& next, std::
 void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     VertexStageState vs;
+    vs.modelview = ctx.modelview.top();
     vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
     static thread_local std::vector<PipelineVertex> processed;
     run_vertex_stage(vs, batch, processed);

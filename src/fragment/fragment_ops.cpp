@@ -1,5 +1,6 @@
 #include "fragment/fragment_ops.hpp"
 
+#include <algorithm>
 #include <bit>
 
 namespace fixpipe {
@@ -24,17 +25,14 @@ std::uint64_t depth_test_span(const FragmentState& s, const FragmentSpan& span, 
     return mask;
 }
 
-void write_colors(const FragmentState& s, const FragmentSpan& span, std::uint64_t mask) {
+void write_colors(const FragmentState& s, const FragmentSpan& span, const FragmentColors& color, std::uint64_t mask) {
     const ColorBuffer& cb = *s.color;
     std::uint8_t* row = cb.address(span.x, span.row);
-    const bool all_channels = s.color_mask[0] && s.color_mask[1] && s.color_mask[2] && s.color_mask[3];
     for (std::uint64_t m = mask; m; m &= m - 1) {
         const int i = std::countr_zero(m);
         std::uint8_t* p = row + i * cb.bytes_per_pixel;
-        for (int c = 0; c < 4; ++c) {
-            if (cb.offset[c] < 0 || !(all_channels || s.color_mask[c])) continue;
-            p[cb.offset[c]] = float_to_ubyte(span.varying[kVaryingColor + c][i]);
-        }
+        for (int c = 0; c < 4; ++c)
+            if (cb.offset[c] >= 0 && s.color_mask[c]) p[cb.offset[c]] = color.rgba8[c][i];
     }
 }
 
@@ -42,8 +40,22 @@ void write_colors(const FragmentState& s, const FragmentSpan& span, std::uint64_
 
 void process_fragments(const FragmentState& s, const FragmentSpan& span) {
     std::uint64_t mask = span.mask;
+    FragmentColors color;
+    const int n = span.length;
+    for (int c = 0; c < 4; ++c) std::copy_n(span.varying[kVaryingColor + c], n, color.rgba[c]);
+
+    // The per-fragment operations of GL 1.5 sections 3.8 to 4.2, in the specification's order.
+    // Float stage:
+    //   texturing and texture environments (3.8.13), colour sum (3.9), fog (3.10).
+    // Pixel ownership and the scissor test (4.1.1-4.1.2) are the rasterizer's clip rectangle.
+    // Quantization to the 8-bit buffer format (rules section 3):
+    for (int c = 0; c < 4; ++c)
+        for (int i = 0; i < n; ++i) color.rgba8[c][i] = float_to_ubyte(color.rgba[c][i]);
+    // Tests: alpha (4.1.4), stencil (4.1.5), depth (4.1.6).
     if (s.depth_test) mask = depth_test_span(s, span, mask);
-    if (mask && s.color) write_colors(s, span, mask);
+    // 8-bit stage: blending (4.1.7), dithering (ignored, as llvmpipe does), logic op (4.1.8),
+    // then the colour mask and the write (4.2.2).
+    if (mask && s.color) write_colors(s, span, color, mask);
 }
 
 }  // namespace fixpipe

@@ -1,5 +1,4 @@
-// Per-fragment operations in the order of GL 1.5 chapter 4: scissor (already applied by the
-// rasterizer's clip rectangle), depth test, then the colour write with the colour mask.
+// Per-fragment operations, in the order of GL 1.5 sections 3.8 to 4.2 (see process_fragments).
 #pragma once
 
 #include <array>
@@ -16,6 +15,13 @@ struct FragmentState {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     std::array<bool, 4> color_mask{true, true, true, true};
+};
+
+// Colours of the fragments of one span as they move through the stages: float RGBA until the
+// quantization to the buffer's 8 bits, then 8-bit RGBA.
+struct FragmentColors {
+    float rgba[4][FragmentSpan::kMaxLength];
+    std::uint8_t rgba8[4][FragmentSpan::kMaxLength];
 };
 
 void process_fragments(const FragmentState& state, const FragmentSpan& span);

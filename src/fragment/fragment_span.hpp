@@ -5,6 +5,7 @@
 
 #include <cstdint>
 
+#include "raster/raster_common.hpp"
 #include "vertex/pipeline_vertex.hpp"
 
 namespace fixpipe {
@@ -16,6 +17,43 @@ struct FragmentSpan {
     bool front_facing = true;
     float z[kMaxLength];             // window z, before clamping to [0, 1]
     float varying[kMaxVaryings][kMaxLength];
+    // The primitive's planes (premultiplied by 1/w, indexed by slot), so later stages can evaluate
+    // a varying at other pixels, e.g. texture LOD over a 2x2 quad; null for constant varyings.
+    const raster::AttributePlane* planes = nullptr;
+    raster::AttributePlane w_plane;
+
+    void begin(int x0, int row0, int n) {
+        x = x0;
+        row = row0;
+        length = n;
+        mask = n >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1);
+    }
 };
+
+// Fill z and the live varyings of a span from planes (perspective-correct: each varying plane is
+// premultiplied by 1/w and divided by the interpolated 1/w), or from constant values when
+// `planes` is null.
+inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z_plane,
+                             const raster::AttributePlane& w_plane, const VaryingSet& vs,
+                             const raster::AttributePlane* planes, const float* constant) {
+    const int n = span.length;
+    const float fy = static_cast<float>(span.row);
+    float oow[FragmentSpan::kMaxLength];
+    for (int i = 0; i < n; ++i) {
+        const float fx = static_cast<float>(span.x + i);
+        span.z[i] = z_plane.at(fx, fy);
+        oow[i] = w_plane.at(fx, fy);
+    }
+    for (int j = 0; j < vs.count; ++j) {
+        const int k = vs.slot[j];
+        float* out = span.varying[k];
+        if (!planes) {
+            for (int i = 0; i < n; ++i) out[i] = constant[k];
+        } else {
+            const raster::AttributePlane p = planes[k];
+            for (int i = 0; i < n; ++i) out[i] = p.at(static_cast<float>(span.x + i), fy) / oow[i];
+        }
+    }
+}
 
 }  // namespace fixpipe

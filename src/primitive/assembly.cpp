@@ -15,7 +15,8 @@ class PrimitiveRasterizer {
 public:
     PrimitiveRasterizer(const PrimitiveState& s, std::vector<PipelineVertex>& v)
         : s_(s), v_(v), sink_{&s.fragment} {
-        tri_.varying_count = s.varying_count;
+        tri_.varyings = &s.varyings;
+        tri_.two_sided = s.two_sided;
         tri_.cull = s.cull;
         tri_.front_face_ccw = s.front_face_ccw;
         unfilled_ = s.front_mode != PolygonMode::Fill || s.back_mode != PolygonMode::Fill;
@@ -33,13 +34,13 @@ public:
         const std::uint8_t any = a.clip_mask | b.clip_mask | c.clip_mask;
         if (any & kClipInvalid) return;
         if (a.clip_mask & b.clip_mask & c.clip_mask) return;  // wholly outside one plane
-        const float* flat = s_.flat_shading ? v_[i2].varying : nullptr;
+        const PipelineVertex* flat = s_.flat_shading ? &v_[i2] : nullptr;
         if (!any) {
             window_triangle(a, b, c, flat, true, true);
             return;
         }
         ClippedPolygon poly;
-        clip_triangle(a, b, c, any, s_.varying_count, s_.viewport, poly);
+        clip_triangle(a, b, c, any, s_.viewport, poly);
         // Fan from vertex 0 (the provoking vertex), in the order Mesa's clipper emits.
         for (int i = 2; i < poly.count; ++i)
             window_triangle(poly.v[i - 1], poly.v[i], poly.v[0], flat, i == 2, i == poly.count - 1);
@@ -52,23 +53,24 @@ public:
         if (any & kClipInvalid) return;
         if (a.clip_mask & b.clip_mask) return;
         raster::LineOptions opt;
-        opt.varying_count = s_.varying_count;
-        opt.flat_varyings = s_.flat_shading ? b.varying : nullptr;  // lines: the second vertex
+        opt.varyings = &s_.varyings;
+        opt.flat = s_.flat_shading ? &b : nullptr;  // lines: the second vertex
         opt.width = s_.line_width;
         if (!any) {
             raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
             return;
         }
         PipelineVertex ca, cb;
-        if (clip_line(a, b, s_.varying_count, s_.viewport, ca, cb))
+        if (clip_line(a, b, s_.viewport, ca, cb)) {
             raster::rasterize_line(ca, cb, s_.clip_rect, opt, sink_);
+        }
     }
 
     void point(int i) {
         const PipelineVertex& v = v_[i];
         if (v.clip_mask) return;  // a point outside the view volume is discarded whole
         raster::PointOptions opt;
-        opt.varying_count = s_.varying_count;
+        opt.varyings = &s_.varyings;
         opt.size = s_.point_size;
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
@@ -76,10 +78,10 @@ public:
 private:
     // A triangle in window coordinates. first_in_fan / last_in_fan tell which of the fan's
     // closing edges are boundary edges of the clipped polygon (for unfilled modes).
-    void window_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, const float* flat,
-                         bool first_in_fan, bool last_in_fan) {
+    void window_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
+                         const PipelineVertex* flat, bool first_in_fan, bool last_in_fan) {
         raster::TriangleOptions opt = tri_;
-        opt.flat_varyings = flat;
+        opt.flat = flat;
         if (!unfilled_) {
             raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
             return;
@@ -104,15 +106,15 @@ private:
         const bool draw_ab = a.edge_flag, draw_bc = last_in_fan && b.edge_flag, draw_ca = first_in_fan && c.edge_flag;
         if (mode == PolygonMode::Line) {
             raster::LineOptions lo;
-            lo.varying_count = s_.varying_count;
-            lo.flat_varyings = flat;
+            lo.varyings = &s_.varyings;
+            lo.flat = flat;
             lo.width = s_.line_width;
             if (draw_ab) raster::rasterize_line(a, b, s_.clip_rect, lo, sink_);
             if (draw_bc) raster::rasterize_line(b, c, s_.clip_rect, lo, sink_);
             if (draw_ca) raster::rasterize_line(c, a, s_.clip_rect, lo, sink_);
         } else {
             raster::PointOptions po;
-            po.varying_count = s_.varying_count;
+            po.varyings = &s_.varyings;
             po.size = s_.point_size;
             if (draw_ab) raster::rasterize_point(flat_copy(a, flat), s_.clip_rect, po, sink_);
             if (draw_bc) raster::rasterize_point(flat_copy(b, flat), s_.clip_rect, po, sink_);
@@ -120,10 +122,10 @@ private:
         }
     }
 
-    PipelineVertex flat_copy(const PipelineVertex& v, const float* flat) const {
+    PipelineVertex flat_copy(const PipelineVertex& v, const PipelineVertex* flat) const {
         PipelineVertex out = v;
         if (flat)
-            for (int k = 0; k < s_.varying_count; ++k) out.varying[k] = flat[k];
+            for (int k = 0; k < kMaxVaryings; ++k) out.varying[k] = flat->varying[k];
         return out;
     }
 

@@ -19,8 +19,9 @@ namespace fixpipe {
 struct PrimitiveState {
     ViewportTransform viewport;
     raster::PixelRect clip_rect;
-    int varying_count = 4;
+    VaryingSet varyings;  // the slots the batch's state needs interpolated
     bool flat_shading = false;
+    bool two_sided = false;  // two-sided lighting: back faces use PipelineVertex::back_color
     bool front_face_ccw = true;
     raster::CullMode cull = raster::CullMode::None;
     PolygonMode front_mode = PolygonMode::Fill, back_mode = PolygonMode::Fill;

@@ -20,10 +20,16 @@ float clip_distance(const PipelineVertex& v, int plane) {
 bool different_signs(float a, float b) { return a * b <= 0.0f && a - b != 0.0f; }
 
 // dst = out + t * (in - out) for the position and every varying, then project.
-void interpolate(PipelineVertex& dst, float t, const PipelineVertex& out, const PipelineVertex& in, int nv,
+void lerp(float* dst, const float* out, const float* in, int n, float t) {
+    for (int i = 0; i < n; ++i) dst[i] = out[i] + t * (in[i] - out[i]);
+}
+
+void interpolate(PipelineVertex& dst, float t, const PipelineVertex& out, const PipelineVertex& in,
                  const ViewportTransform& vp) {
-    for (int i = 0; i < 4; ++i) dst.clip[i] = out.clip[i] + t * (in.clip[i] - out.clip[i]);
-    for (int k = 0; k < nv; ++k) dst.varying[k] = out.varying[k] + t * (in.varying[k] - out.varying[k]);
+    lerp(dst.clip, out.clip, in.clip, 4, t);
+    lerp(dst.varying, out.varying, in.varying, kMaxVaryings, t);
+    lerp(dst.back_color, out.back_color, in.back_color, 8, t);
+    lerp(dst.eye, out.eye, in.eye, 4, t);
     dst.clip_mask = 0;
     vp.project(dst);
 }
@@ -31,7 +37,7 @@ void interpolate(PipelineVertex& dst, float t, const PipelineVertex& out, const 
 }  // namespace
 
 void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint8_t mask,
-                   int nv, const ViewportTransform& vp, ClippedPolygon& result) {
+                   const ViewportTransform& vp, ClippedPolygon& result) {
     // Two vertex lists ping-pong between planes; each holds copies, since new vertices are made.
     PipelineVertex lists[2][kMaxClippedVertices + 1];
     int n = 3;
@@ -56,11 +62,11 @@ void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const Pipel
                 PipelineVertex& nv_out = dst[out_count++];
                 if (dp < 0.0f) {
                     const float t = dp / (dp - dp_prev);  // leaving: t measured from the outside vertex
-                    interpolate(nv_out, t, cur, *prev, nv, vp);
+                    interpolate(nv_out, t, cur, *prev, vp);
                     nv_out.edge_flag = false;  // no visible edge along a frustum plane
                 } else {
                     const float t = dp_prev / (dp_prev - dp);  // coming back in
-                    interpolate(nv_out, t, *prev, cur, nv, vp);
+                    interpolate(nv_out, t, *prev, cur, vp);
                     nv_out.edge_flag = prev->edge_flag;
                 }
             }
@@ -74,8 +80,8 @@ void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const Pipel
     for (int i = 0; i < result.count; ++i) result.v[i] = lists[in][i];
 }
 
-bool clip_line(const PipelineVertex& a, const PipelineVertex& b, int nv, const ViewportTransform& vp,
-               PipelineVertex& out_a, PipelineVertex& out_b) {
+bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportTransform& vp, PipelineVertex& out_a,
+               PipelineVertex& out_b) {
     float t0 = 0.0f, t1 = 0.0f;
     const std::uint8_t mask = a.clip_mask | b.clip_mask;
     for (int plane = 0; plane < 6; ++plane) {
@@ -87,8 +93,8 @@ bool clip_line(const PipelineVertex& a, const PipelineVertex& b, int nv, const V
     }
     out_a = a;
     out_b = b;
-    if (a.clip_mask) interpolate(out_a, t0, a, b, nv, vp);
-    if (b.clip_mask) interpolate(out_b, t1, b, a, nv, vp);
+    if (a.clip_mask) interpolate(out_a, t0, a, b, vp);
+    if (b.clip_mask) interpolate(out_b, t1, b, a, vp);
     return true;
 }
 

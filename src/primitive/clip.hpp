@@ -20,11 +20,12 @@ struct ClippedPolygon {
 // Clip the triangle (a, b, c); `mask` is the OR of the three clip masks. The result keeps `c`
 // (the provoking vertex under GL's last-vertex rule) as vertex 0 so that a fan from vertex 0
 // reproduces the triangle order Mesa emits. New vertices are projected with `vp`.
+// Every varying, back colour and eye coordinate is interpolated with the position.
 void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint8_t mask,
-                   int varying_count, const ViewportTransform& vp, ClippedPolygon& out);
+                   const ViewportTransform& vp, ClippedPolygon& out);
 
 // Clip a line segment; returns false when nothing remains.
-bool clip_line(const PipelineVertex& a, const PipelineVertex& b, int varying_count, const ViewportTransform& vp,
-               PipelineVertex& out_a, PipelineVertex& out_b);
+bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportTransform& vp, PipelineVertex& out_a,
+               PipelineVertex& out_b);
 
 }  // namespace fixpipe

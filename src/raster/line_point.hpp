@@ -9,8 +9,8 @@
 namespace fixpipe::raster {
 
 struct LineOptions {
-    int varying_count = 4;
-    const float* flat_varyings = nullptr;  // flat shading: the provoking vertex's varyings
+    const VaryingSet* varyings = nullptr;
+    const PipelineVertex* flat = nullptr;  // flat shading: the provoking vertex
     float width = 1.0f;
 };
 
@@ -20,7 +20,7 @@ void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const Pixe
                     const FragmentSink& sink);
 
 struct PointOptions {
-    int varying_count = 4;
+    const VaryingSet* varyings = nullptr;
     float size = 1.0f;
 };
 

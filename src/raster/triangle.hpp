@@ -21,11 +21,17 @@ namespace fixpipe::raster {
 enum class CullMode : std::uint8_t { None, Front, Back, FrontAndBack };
 
 struct TriangleOptions {
-    int varying_count = 4;
-    const float* flat_varyings = nullptr;  // flat shading: constant values for every varying
+    const VaryingSet* varyings = nullptr;  // the slots to interpolate
+    const PipelineVertex* flat = nullptr;  // flat shading: the provoking vertex, whose values are constant
     CullMode cull = CullMode::None;
     bool front_face_ccw = true;
+    bool two_sided = false;  // back-facing triangles take their colours from back_color
 };
+
+// The value of varying slot k that a primitive of the given facing uses at vertex v.
+inline float varying_value(const PipelineVertex& v, int k, bool use_back) {
+    return (use_back && k < 8) ? v.back_color[k] : v.varying[k];
+}
 
 struct SnappedTriangle {
     std::int64_t X[3], Y[3];
@@ -149,42 +155,34 @@ void rasterize_triangle(const PipelineVertex& a, const PipelineVertex& b, const 
     const PlaneSetup setup(*v[0], *v[1], *v[2]);
     const AttributePlane z_plane = setup.plane(v[0]->window[2], v[1]->window[2], v[2]->window[2]);
     const AttributePlane w_plane = setup.plane(v[0]->window[3], v[1]->window[3], v[2]->window[3]);
+    const VaryingSet& vs = *opt.varyings;
+    const bool back = opt.two_sided && !front;
     AttributePlane planes[kMaxVaryings];
-    const int nv = opt.varying_count;
-    if (!opt.flat_varyings) {
-        for (int k = 0; k < nv; ++k)
-            planes[k] = setup.plane(v[0]->varying[k] * v[0]->window[3], v[1]->varying[k] * v[1]->window[3],
-                                    v[2]->varying[k] * v[2]->window[3]);
+    float flat_value[kMaxVaryings];
+    for (int j = 0; j < vs.count; ++j) {
+        const int k = vs.slot[j];
+        if (opt.flat) {
+            flat_value[k] = varying_value(*opt.flat, k, back);
+        } else {
+            planes[k] = setup.plane(varying_value(*v[0], k, back) * v[0]->window[3],
+                                    varying_value(*v[1], k, back) * v[1]->window[3],
+                                    varying_value(*v[2], k, back) * v[2]->window[3]);
+        }
     }
 
     FragmentSpan span;
     span.front_facing = front;
+    span.planes = opt.flat ? nullptr : planes;
+    span.w_plane = w_plane;
     for (std::int64_t py = by0; py <= by1; ++py) {
         std::int64_t lo = bx0, hi = bx1;
         clip_run_to_edge(e0, py, lo, hi);
         clip_run_to_edge(e1, py, lo, hi);
         clip_run_to_edge(e2, py, lo, hi);
-        const float fy = static_cast<float>(py);
         for (std::int64_t x = lo; x <= hi; x += FragmentSpan::kMaxLength) {
             const int n = static_cast<int>(std::min<std::int64_t>(FragmentSpan::kMaxLength, hi - x + 1));
-            span.x = static_cast<int>(x);
-            span.row = static_cast<int>(py);
-            span.length = n;
-            span.mask = n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1);
-            float oow[FragmentSpan::kMaxLength];
-            for (int i = 0; i < n; ++i) {
-                const float fx = static_cast<float>(x + i);
-                span.z[i] = z_plane.at(fx, fy);
-                oow[i] = w_plane.at(fx, fy);
-            }
-            if (opt.flat_varyings) {
-                for (int k = 0; k < nv; ++k)
-                    std::fill_n(span.varying[k], n, opt.flat_varyings[k]);
-            } else {
-                for (int k = 0; k < nv; ++k)
-                    for (int i = 0; i < n; ++i)
-                        span.varying[k][i] = planes[k].at(static_cast<float>(x + i), fy) / oow[i];
-            }
+            span.begin(static_cast<int>(x), static_cast<int>(py), n);
+            interpolate_span(span, z_plane, w_plane, vs, opt.flat ? nullptr : planes, flat_value);
             sink(span);
         }
     }

@@ -5,11 +5,23 @@
 
 #include <cstdint>
 
+#include "state/limits.hpp"
+
 namespace fixpipe {
 
-// Varying slots: 0..3 primary colour (RGBA). Texture coordinates and fog join later.
-inline constexpr int kVaryingColor = 0;
-inline constexpr int kMaxVaryings = 4;
+// Varying slots. A batch interpolates only the slots its state needs (VaryingSet).
+inline constexpr int kVaryingColor = 0;      // primary colour RGBA (lit or current colour)
+inline constexpr int kVaryingSecondary = 4;  // secondary colour RGBA (separate specular, glSecondaryColor)
+inline constexpr int kVaryingTexcoord = 8;   // texture unit u: slots 8 + 4u .. 11 + 4u (s, t, r, q)
+inline constexpr int kVaryingFog = kVaryingTexcoord + 4 * limits::kTextureUnits;  // fog coordinate
+inline constexpr int kMaxVaryings = kVaryingFog + 1;
+
+// Which varying slots a batch carries, as a compact list the inner loops walk.
+struct VaryingSet {
+    std::uint8_t slot[kMaxVaryings];
+    int count = 0;
+    void add(int first, int n) { for (int i = 0; i < n; ++i) slot[count++] = static_cast<std::uint8_t>(first + i); }
+};
 
 // Clip-code bits, one per frustum plane, in the order the clipper visits them.
 enum ClipBits : std::uint8_t {
@@ -26,6 +38,10 @@ struct PipelineVertex {
     float clip[4];
     float window[4];  // x, y (top-down), z in [n, f], 1/w
     float varying[kMaxVaryings];
+    // Two-sided lighting: back-face primary and secondary colour; the rasterizer copies them
+    // into the colour slots of back-facing primitives.
+    float back_color[8];
+    float eye[4];  // eye coordinates (user clip planes, fog distance)
     std::uint8_t clip_mask;
     bool edge_flag;
 };

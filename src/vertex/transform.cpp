@@ -32,11 +32,24 @@ void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std:
     for (std::size_t i = 0; i < in.size(); ++i) {
         const SubmittedVertex& s = in[i];
         PipelineVertex& v = out[i];
+        // Position: object -> clip coordinates (GL 1.5 section 2.11), and eye coordinates for the
+        // stages that work in eye space.
         transform_position(state.modelview_projection, s.position.data(), v.clip);
         v.clip_mask = compute_clip_mask(v.clip);
-        // Unlit: the current colour, clamped to [0, 1] as GL 1.5 section 2.14.8 requires.
-        for (int c = 0; c < 4; ++c) v.varying[kVaryingColor + c] = clamp01(s.color[c]);
+        transform_position(state.modelview, s.position.data(), v.eye);
         v.edge_flag = s.edge_flag;
+
+        // Colour (section 2.14): unlit, the current colour clamped to [0, 1].
+        for (int c = 0; c < 4; ++c) v.varying[kVaryingColor + c] = clamp01(s.color[c]);
+        for (int c = 0; c < 4; ++c) v.varying[kVaryingSecondary + c] = 0.0f;
+        for (int c = 0; c < 8; ++c) v.back_color[c] = v.varying[c];
+
+        // Texture coordinates (section 2.11.4-2.11.5): unit u's current coordinates.
+        for (int u = 0; u < limits::kTextureUnits; ++u)
+            for (int c = 0; c < 4; ++c) v.varying[kVaryingTexcoord + 4 * u + c] = s.texcoord[u][c];
+
+        // Fog coordinate (section 3.10): the eye-space distance approximation |z_eye|.
+        v.varying[kVaryingFog] = std::fabs(v.eye[2]);
     }
 }
 

@@ -10,6 +10,7 @@
 namespace fixpipe {
 
 struct VertexStageState {
+    Matrix modelview;
     Matrix modelview_projection;  // projection * modelview, computed once per batch
 };
 
