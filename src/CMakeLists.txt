@@ -28,3 +28,8 @@ add_library(fixpipe_internal STATIC $<TARGET_OBJECTS:fixpipe_core>)
 target_link_libraries(fixpipe_internal PUBLIC fixpipe_core Threads::Threads m)
 
 add_subdirectory(heightplot)
+
+# Headless GLUT: a separate library written only against the OSMesa + GL C API.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glut/CMakeLists.txt)
+  add_subdirectory(glut)
+endif()

@@ -5,6 +5,9 @@ include(doctest)
 file(GLOB FIXPIPE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(fixpipe-unit-tests ${FIXPIPE_UNIT_TESTS})
 target_link_libraries(fixpipe-unit-tests PRIVATE fixpipe_internal doctest::doctest)
+# Export the GL entry points from the executable, as libfixpipe.so does, so that
+# OSMesaGetProcAddress (a dynamic-symbol lookup) finds them in the statically linked tests too.
+set_target_properties(fixpipe-unit-tests PROPERTIES ENABLE_EXPORTS ON)
 doctest_discover_tests(fixpipe-unit-tests)
 
 # C programs against the public API only (GL/GLU/OSMesa), end to end.
@@ -13,6 +16,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/api/CMakeLists.txt)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/CMakeLists.txt)
   add_subdirectory(scenes)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glut/CMakeLists.txt)
+  add_subdirectory(glut)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)

@@ -4,6 +4,8 @@
 
 #include "api/api_support.hpp"
 #include "primitive/assembly.hpp"
+#include "api/fragment_dispatch.hpp"
+#include "api/gl_texture.hpp"
 #include "vertex/transform.hpp"
 
 namespace fixpipe::api {
@@ -37,6 +39,15 @@ PrimitiveState primitive_state(Context& ctx) {
     }
     s.clip_rect = r;
     s.varyings.add(kVaryingColor, 4);
+    // Lighting: two-sided colours, and the secondary colour for separate specular (added to the
+    // primary colour after texturing, the colour sum of section 3.9).
+    if (ctx.lighting_enabled) {
+        s.two_sided = ctx.lighting.two_side;
+        if (ctx.lighting.separate_specular) {
+            s.varyings.add(kVaryingSecondary, 4);
+            s.fragment.color_sum = true;
+        }
+    }
     s.flat_shading = ctx.raster.shade_model == ShadeModel::Flat;
     s.front_face_ccw = ctx.raster.front_face_ccw;
     s.cull = cull_mode(ctx.raster);
@@ -52,6 +63,13 @@ PrimitiveState primitive_state(Context& ctx) {
     f.depth_func = ctx.depth.func;
     f.depth_write = ctx.depth.write_mask;
     f.color_mask = ctx.color.write_mask;
+    make_fragment_config(ctx, f.ops);    // issue 6: alpha, stencil, fog, blend, logic op
+    make_primitive_ops(ctx, s.frag_ops);  // issue 6: polygon offset, user clip planes, stipple
+    add_fragment_varyings(ctx, s.varyings);
+    // Texturing (api/gl_texture.cpp): the coordinates of the units with a complete texture, and
+    // their samplers and environments.
+    add_texture_varyings(ctx, s.varyings);
+    f.texture = prepare_texture_stage(ctx);
     return s;
 }
 
@@ -90,13 +108,42 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     VertexStageState vs;
     vs.modelview = ctx.modelview.top();
     vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
+    // Lighting (vertex/lighting.hpp): decoded once per batch.
+    static thread_local LightingSetup lighting;
+    if (ctx.lighting_enabled) {
+        prepare_lighting(ctx.lighting, ctx.modelview.top(), ctx.normalize, ctx.rescale_normal, ctx.color_material_enabled,
+                         lighting);
+        vs.lighting = &lighting;
+    }
     static thread_local std::vector<PipelineVertex> processed;
+    vs.texcoords = prepare_texcoords(ctx);  // texgen and texture matrices of the textured units
     run_vertex_stage(vs, batch, processed);
-    const PrimitiveState ps = primitive_state(ctx);
+    PrimitiveState ps = primitive_state(ctx);
+    ps.indexed = ctx.immediate.indexed;
     assemble_and_draw(ps, mode, processed);
 }
 
 }  // namespace
+
+// Issue 6, pixel rectangles (api/gl_pixels.cpp): the per-batch state a draw would use, and one
+// vertex through the vertex stage as run_pipeline sets it up (glRasterPos).
+PrimitiveState pixel_primitive_state(Context& ctx) { return primitive_state(ctx); }
+
+PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv) {
+    VertexStageState vs;
+    vs.modelview = ctx.modelview.top();
+    vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
+    static thread_local LightingSetup lighting;
+    if (ctx.lighting_enabled) {
+        prepare_lighting(ctx.lighting, ctx.modelview.top(), ctx.normalize, ctx.rescale_normal, ctx.color_material_enabled,
+                         lighting);
+        vs.lighting = &lighting;
+    }
+    vs.texcoords = prepare_texcoords(ctx);
+    std::vector<PipelineVertex> out;
+    run_vertex_stage(vs, VertexBatch{sv}, out);
+    return out[0];
+}
 
 void flush_immediate(Context& ctx, bool final_flush) {
     ImmediateState& im = ctx.immediate;

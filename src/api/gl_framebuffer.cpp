@@ -3,6 +3,7 @@
 
 #include "api/api_support.hpp"
 #include "framebuffer/clear.hpp"
+#include "fragment/tests.hpp"
 #include "framebuffer/read_pixels.hpp"
 
 using namespace fixpipe;
@@ -62,6 +63,9 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     }
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(fb.color, r, ctx->color.clear_value, ctx->color.write_mask);
     if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth.write_mask) clear_depth(fb.depth, r, ctx->depth.clear_value);
+    if (mask & GL_STENCIL_BUFFER_BIT)  // issue 6: the front write mask applies (fragment/tests.hpp)
+        clear_stencil(fb.depth, r.x0, r.y0, r.x1, r.y1, static_cast<std::uint8_t>(ctx->fragment_ops.stencil.clear_value & 0xFF),
+                      static_cast<std::uint8_t>(ctx->fragment_ops.stencil.front.write_mask & 0xFFu));
 }
 
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,

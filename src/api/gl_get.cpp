@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "api/api_support.hpp"
+#include "api/fragment_dispatch.hpp"
 
 using namespace fixpipe;
 using fixpipe::api::context;
@@ -34,6 +35,62 @@ GLenum compare_enum(CompareFunc f) { return GL_NEVER + static_cast<GLenum>(f); }
 GLenum face_enum(FaceSet f) { return f == FaceSet::Front ? GL_FRONT : f == FaceSet::Back ? GL_BACK : GL_FRONT_AND_BACK; }
 GLenum polygon_mode_enum(PolygonMode m) { return m == PolygonMode::Point ? GL_POINT : m == PolygonMode::Line ? GL_LINE : GL_FILL; }
 
+// Vertex-array and buffer-object state (tables 6.6-6.9).
+bool query_client_arrays(Context& c, GLenum pname, StateValue& out) {
+    const ClientArrays& a = c.arrays;
+    const ArrayPointer& tex = a.texcoord[c.texture.client_active];
+    auto array = [&](const ArrayPointer& p, int what) {
+        switch (what) {
+            case 0: out.set_bool(p.enabled); break;
+            case 1: out.set_ints({p.size}); break;
+            case 2: out.set_ints({p.type_enum}); break;
+            case 3: out.set_ints({p.stride}); break;
+            default: out.set_ints({p.buffer}); break;
+        }
+        return true;
+    };
+    switch (pname) {
+        case GL_VERTEX_ARRAY: return array(a.vertex, 0);
+        case GL_VERTEX_ARRAY_SIZE: return array(a.vertex, 1);
+        case GL_VERTEX_ARRAY_TYPE: return array(a.vertex, 2);
+        case GL_VERTEX_ARRAY_STRIDE: return array(a.vertex, 3);
+        case GL_VERTEX_ARRAY_BUFFER_BINDING: return array(a.vertex, 4);
+        case GL_NORMAL_ARRAY: return array(a.normal, 0);
+        case GL_NORMAL_ARRAY_TYPE: return array(a.normal, 2);
+        case GL_NORMAL_ARRAY_STRIDE: return array(a.normal, 3);
+        case GL_NORMAL_ARRAY_BUFFER_BINDING: return array(a.normal, 4);
+        case GL_COLOR_ARRAY: return array(a.color, 0);
+        case GL_COLOR_ARRAY_SIZE: return array(a.color, 1);
+        case GL_COLOR_ARRAY_TYPE: return array(a.color, 2);
+        case GL_COLOR_ARRAY_STRIDE: return array(a.color, 3);
+        case GL_COLOR_ARRAY_BUFFER_BINDING: return array(a.color, 4);
+        case GL_SECONDARY_COLOR_ARRAY: return array(a.secondary_color, 0);
+        case GL_SECONDARY_COLOR_ARRAY_SIZE: return array(a.secondary_color, 1);
+        case GL_SECONDARY_COLOR_ARRAY_TYPE: return array(a.secondary_color, 2);
+        case GL_SECONDARY_COLOR_ARRAY_STRIDE: return array(a.secondary_color, 3);
+        case GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING: return array(a.secondary_color, 4);
+        case GL_INDEX_ARRAY: return array(a.index, 0);
+        case GL_INDEX_ARRAY_TYPE: return array(a.index, 2);
+        case GL_INDEX_ARRAY_STRIDE: return array(a.index, 3);
+        case GL_INDEX_ARRAY_BUFFER_BINDING: return array(a.index, 4);
+        case GL_FOG_COORD_ARRAY: return array(a.fog_coord, 0);
+        case GL_FOG_COORD_ARRAY_TYPE: return array(a.fog_coord, 2);
+        case GL_FOG_COORD_ARRAY_STRIDE: return array(a.fog_coord, 3);
+        case GL_FOG_COORD_ARRAY_BUFFER_BINDING: return array(a.fog_coord, 4);
+        case GL_EDGE_FLAG_ARRAY: return array(a.edge_flag, 0);
+        case GL_EDGE_FLAG_ARRAY_STRIDE: return array(a.edge_flag, 3);
+        case GL_EDGE_FLAG_ARRAY_BUFFER_BINDING: return array(a.edge_flag, 4);
+        case GL_TEXTURE_COORD_ARRAY: return array(tex, 0);
+        case GL_TEXTURE_COORD_ARRAY_SIZE: return array(tex, 1);
+        case GL_TEXTURE_COORD_ARRAY_TYPE: return array(tex, 2);
+        case GL_TEXTURE_COORD_ARRAY_STRIDE: return array(tex, 3);
+        case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: return array(tex, 4);
+        case GL_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.array_buffer}); return true;
+        case GL_ELEMENT_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.element_array_buffer}); return true;
+        default: return false;
+    }
+}
+
 bool query(Context& c, GLenum pname, StateValue& out) {
     const Framebuffer& fb = c.framebuffer;
     const bool has_alpha = fb.color.has_alpha();
@@ -56,10 +113,21 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         // Current values
         case GL_CURRENT_COLOR: out.set_floats({c.current.color[0], c.current.color[1], c.current.color[2], c.current.color[3]}, StateValue::Kind::Normalized); return true;
         case GL_CURRENT_NORMAL: out.set_floats({c.current.normal[0], c.current.normal[1], c.current.normal[2]}, StateValue::Kind::Normalized); return true;
-        case GL_CURRENT_TEXTURE_COORDS: { const auto& t = c.current.texcoord[0]; out.set_floats({t[0], t[1], t[2], t[3]}); return true; }
+        case GL_CURRENT_TEXTURE_COORDS: { const auto& t = c.current.texcoord[c.active_texture]; out.set_floats({t[0], t[1], t[2], t[3]}); return true; }
         case GL_EDGE_FLAG: out.set_bool(c.current.edge_flag); return true;
         // Rasterization
         case GL_SHADE_MODEL: out.set_ints({c.raster.shade_model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH}); return true;
+        // Lighting (table 6.10; lights and materials are glGetLight / glGetMaterial)
+        case GL_LIGHT_MODEL_AMBIENT: { const auto& a = c.lighting.model_ambient; out.set_floats({a[0], a[1], a[2], a[3]}, StateValue::Kind::Normalized); return true; }
+        case GL_LIGHT_MODEL_LOCAL_VIEWER: out.set_bool(c.lighting.local_viewer); return true;
+        case GL_LIGHT_MODEL_TWO_SIDE: out.set_bool(c.lighting.two_side); return true;
+        case GL_LIGHT_MODEL_COLOR_CONTROL: out.set_ints({c.lighting.separate_specular ? GL_SEPARATE_SPECULAR_COLOR : GL_SINGLE_COLOR}); return true;
+        case GL_COLOR_MATERIAL_FACE: { const MaterialFaces f = c.lighting.color_material_faces; out.set_ints({f == MaterialFaces::Front ? GL_FRONT : f == MaterialFaces::Back ? GL_BACK : GL_FRONT_AND_BACK}); return true; }
+        case GL_COLOR_MATERIAL_PARAMETER: {
+            static constexpr GLenum kModes[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE};
+            out.set_ints({kModes[static_cast<int>(c.lighting.color_material_mode)]});
+            return true;
+        }
         case GL_FRONT_FACE: out.set_ints({c.raster.front_face_ccw ? GL_CCW : GL_CW}); return true;
         case GL_CULL_FACE_MODE: out.set_ints({face_enum(c.raster.cull_face)}); return true;
         case GL_POLYGON_MODE: out.set_ints({polygon_mode_enum(c.raster.polygon_mode_front), polygon_mode_enum(c.raster.polygon_mode_back)}); return true;
@@ -75,6 +143,75 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_COLOR_CLEAR_VALUE: { const auto& v = c.color.clear_value; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
         case GL_COLOR_WRITEMASK: { const auto& m = c.color.write_mask; out.set_bools({m[0], m[1], m[2], m[3]}); return true; }
         case GL_SCISSOR_BOX: out.set_ints({c.scissor.x, c.scissor.y, c.scissor.width, c.scissor.height}); return true;
+        // Per-fragment operations (issue 6; enum mappings in api/fragment_dispatch.cpp)
+        case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: out.set_ints({api::blend_factor_enum(c.fragment_ops.blend.src_rgb)}); return true;
+        case GL_BLEND_DST: case GL_BLEND_DST_RGB: out.set_ints({api::blend_factor_enum(c.fragment_ops.blend.dst_rgb)}); return true;
+        case GL_BLEND_SRC_ALPHA: out.set_ints({api::blend_factor_enum(c.fragment_ops.blend.src_alpha)}); return true;
+        case GL_BLEND_DST_ALPHA: out.set_ints({api::blend_factor_enum(c.fragment_ops.blend.dst_alpha)}); return true;
+        case GL_BLEND_EQUATION_RGB: out.set_ints({api::blend_equation_enum(c.fragment_ops.blend.eq_rgb)}); return true;
+        case GL_BLEND_EQUATION_ALPHA: out.set_ints({api::blend_equation_enum(c.fragment_ops.blend.eq_alpha)}); return true;
+        case GL_BLEND_COLOR: { const auto& v = c.fragment_ops.blend.color; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
+        case GL_ALPHA_TEST_FUNC: out.set_ints({compare_enum(c.fragment_ops.alpha.func)}); return true;
+        case GL_ALPHA_TEST_REF: out.set_floats({c.fragment_ops.alpha.ref}, StateValue::Kind::Normalized); return true;
+        case GL_LOGIC_OP_MODE: out.set_ints({GL_CLEAR + static_cast<int>(c.fragment_ops.logic.op)}); return true;
+        case GL_STENCIL_FUNC: out.set_ints({compare_enum(c.fragment_ops.stencil.front.func)}); return true;
+        case GL_STENCIL_REF: out.set_ints({api::stencil_ref_clamped(c, c.fragment_ops.stencil.front.ref)}); return true;
+        case GL_STENCIL_VALUE_MASK: out.set_ints({static_cast<std::int32_t>(c.fragment_ops.stencil.front.value_mask)}); return true;
+        case GL_STENCIL_WRITEMASK: out.set_ints({static_cast<std::int32_t>(c.fragment_ops.stencil.front.write_mask)}); return true;
+        case GL_STENCIL_FAIL: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.front.fail)}); return true;
+        case GL_STENCIL_PASS_DEPTH_FAIL: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.front.zfail)}); return true;
+        case GL_STENCIL_PASS_DEPTH_PASS: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.front.zpass)}); return true;
+        case GL_STENCIL_BACK_FUNC: out.set_ints({compare_enum(c.fragment_ops.stencil.back.func)}); return true;
+        case GL_STENCIL_BACK_REF: out.set_ints({api::stencil_ref_clamped(c, c.fragment_ops.stencil.back.ref)}); return true;
+        case GL_STENCIL_BACK_VALUE_MASK: out.set_ints({static_cast<std::int32_t>(c.fragment_ops.stencil.back.value_mask)}); return true;
+        case GL_STENCIL_BACK_WRITEMASK: out.set_ints({static_cast<std::int32_t>(c.fragment_ops.stencil.back.write_mask)}); return true;
+        case GL_STENCIL_BACK_FAIL: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.back.fail)}); return true;
+        case GL_STENCIL_BACK_PASS_DEPTH_FAIL: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.back.zfail)}); return true;
+        case GL_STENCIL_BACK_PASS_DEPTH_PASS: out.set_ints({api::stencil_op_enum(c.fragment_ops.stencil.back.zpass)}); return true;
+        case GL_STENCIL_CLEAR_VALUE: out.set_ints({c.fragment_ops.stencil.clear_value}); return true;
+        case GL_FOG_MODE: out.set_ints({api::fog_mode_enum(c.fragment_ops.fog.mode)}); return true;
+        case GL_FOG_DENSITY: out.set_floats({c.fragment_ops.fog.density}); return true;
+        case GL_FOG_START: out.set_floats({c.fragment_ops.fog.start}); return true;
+        case GL_FOG_END: out.set_floats({c.fragment_ops.fog.end}); return true;
+        case GL_FOG_INDEX: out.set_floats({0.0}); return true;
+        case GL_FOG_COLOR: { const auto& v = c.fragment_ops.fog.color; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
+        case GL_FOG_COORD_SRC: out.set_ints({c.fragment_ops.fog.source == FogSource::FogCoordinate ? GL_FOG_COORD : GL_FRAGMENT_DEPTH}); return true;
+        case GL_CURRENT_FOG_COORD: out.set_floats({c.fragment_ops.current_fog_coord}); return true;
+        case GL_POLYGON_OFFSET_FACTOR: out.set_floats({c.fragment_ops.offset.factor}); return true;
+        case GL_POLYGON_OFFSET_UNITS: out.set_floats({c.fragment_ops.offset.units}); return true;
+        case GL_LINE_STIPPLE_PATTERN: out.set_ints({c.fragment_ops.stipple.line_pattern}); return true;
+        case GL_LINE_STIPPLE_REPEAT: out.set_ints({c.fragment_ops.stipple.line_factor}); return true;
+        // Raster position and pixel transfer (issue 6, api/gl_pixels.cpp)
+        case GL_CURRENT_RASTER_POSITION: { const float* p = c.fragment_ops.raster_pos.window_gl; out.set_floats({p[0], p[1], p[2], p[3]}); return true; }
+        case GL_CURRENT_RASTER_POSITION_VALID: out.set_bool(c.fragment_ops.raster_pos.valid); return true;
+        case GL_CURRENT_RASTER_COLOR: { const auto& v = c.fragment_ops.raster_pos.color; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
+        case GL_CURRENT_RASTER_DISTANCE: out.set_floats({c.fragment_ops.raster_pos.distance}); return true;
+        case GL_CURRENT_RASTER_TEXTURE_COORDS: { const auto& t = c.fragment_ops.raster_pos.texcoord[c.active_texture]; out.set_floats({t[0], t[1], t[2], t[3]}); return true; }
+        case GL_ZOOM_X: out.set_floats({c.fragment_ops.pixel.zoom_x}); return true;
+        case GL_ZOOM_Y: out.set_floats({c.fragment_ops.pixel.zoom_y}); return true;
+        case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE: case GL_ALPHA_SCALE: {
+            const int i = pname == GL_RED_SCALE ? 0 : pname == GL_GREEN_SCALE ? 1 : pname == GL_BLUE_SCALE ? 2 : 3;
+            out.set_floats({c.fragment_ops.pixel.scale[i]});
+            return true;
+        }
+        case GL_RED_BIAS: case GL_GREEN_BIAS: case GL_BLUE_BIAS: case GL_ALPHA_BIAS: {
+            const int i = pname == GL_RED_BIAS ? 0 : pname == GL_GREEN_BIAS ? 1 : pname == GL_BLUE_BIAS ? 2 : 3;
+            out.set_floats({c.fragment_ops.pixel.bias[i]});
+            return true;
+        }
+        case GL_DEPTH_SCALE: out.set_floats({c.fragment_ops.pixel.depth_scale}); return true;
+        case GL_DEPTH_BIAS: out.set_floats({c.fragment_ops.pixel.depth_bias}); return true;
+        case GL_MAP_COLOR: out.set_bool(c.fragment_ops.pixel.map_color); return true;
+        case GL_MAP_STENCIL: out.set_bool(c.fragment_ops.pixel.map_stencil); return true;
+        case GL_INDEX_SHIFT: out.set_ints({c.fragment_ops.pixel.index_shift}); return true;
+        case GL_INDEX_OFFSET: out.set_ints({c.fragment_ops.pixel.index_offset}); return true;
+        case GL_MAX_PIXEL_MAP_TABLE: out.set_ints({kMaxPixelMapTable}); return true;
+        case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+        case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+        case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+        case GL_PIXEL_MAP_A_TO_A_SIZE:
+            out.set_ints({static_cast<long long>(c.fragment_ops.pixel.maps[pname - GL_PIXEL_MAP_I_TO_I_SIZE].size())});
+            return true;
         // Hints
         case GL_PERSPECTIVE_CORRECTION_HINT: out.set_ints({c.hints.perspective_correction}); return true;
         case GL_POINT_SMOOTH_HINT: out.set_ints({c.hints.point_smooth}); return true;
@@ -122,9 +259,15 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_MAX_TEXTURE_SIZE: out.set_ints({limits::kMaxTextureSize}); return true;
         case GL_MAX_TEXTURE_UNITS: out.set_ints({limits::kTextureUnits}); return true;
         case GL_ACTIVE_TEXTURE: out.set_ints({GL_TEXTURE0 + c.active_texture}); return true;
+        // Texturing (api/gl_texture.cpp)
+        case GL_CLIENT_ACTIVE_TEXTURE: out.set_ints({GL_TEXTURE0 + c.texture.client_active}); return true;
+        case GL_TEXTURE_BINDING_1D: out.set_ints({c.texture.unit[c.active_texture].bound_1d}); return true;
+        case GL_TEXTURE_BINDING_2D: out.set_ints({c.texture.unit[c.active_texture].bound_2d}); return true;
+        case GL_MAX_TEXTURE_LOD_BIAS: out.set_floats({16.0}); return true;
         case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: out.set_ints({3000}); return true;
         default: break;
     }
+    if (query_client_arrays(c, pname, out)) return true;
     if (bool* flag = fixpipe::api::capability(c, pname)) {
         out.set_bool(*flag);
         return true;
@@ -158,7 +301,12 @@ extern "C" {
 GLAPI GLenum GLAPIENTRY glGetError(void) {
     Context* ctx = context();
     if (!ctx) return GL_NO_ERROR;
-    if (ctx->immediate.inside_begin_end) return GL_INVALID_OPERATION;
+    // Not allowed between glBegin and glEnd: like any such command it records
+    // GL_INVALID_OPERATION (reported by the next glGetError after glEnd) and returns 0, as Mesa does.
+    if (ctx->immediate.inside_begin_end) {
+        ctx->record_error(GL_INVALID_OPERATION);
+        return GL_NO_ERROR;
+    }
     const GLenum e = ctx->error;
     ctx->error = GL_NO_ERROR;
     return e;

@@ -10,6 +10,10 @@ using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
 
+namespace fixpipe::api {
+void track_color_material(Context& ctx);  // gl_lighting.cpp: GL_COLOR_MATERIAL follows the current colour
+}
+
 namespace {
 
 // Integer colour and normal components to float, GL 1.5 table 2.9 (signed types map 2c+1).
@@ -34,11 +38,15 @@ void emit_vertex(float x, float y, float z, float w) {
     if (!im.inside_begin_end) return;
     const CurrentAttributes& cur = ctx->current;
     im.batch.push_back(SubmittedVertex{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag});
+    im.batch.back().material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
     if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
 }
 
 void set_color(float r, float g, float b, float a) {
-    if (Context* ctx = context()) ctx->current.color = {r, g, b, a};
+    if (Context* ctx = context()) {
+        ctx->current.color = {r, g, b, a};
+        if (ctx->color_material_enabled) fixpipe::api::track_color_material(*ctx);  // gl_lighting.cpp
+    }
 }
 
 void set_normal(float x, float y, float z) {
@@ -62,6 +70,8 @@ GLAPI void GLAPIENTRY glBegin(GLenum mode) {
     ctx->immediate.mode = static_cast<PrimitiveMode>(mode);
     ctx->immediate.batch.clear();
     ctx->immediate.loop_continued = false;
+    ctx->immediate.indexed = false;
+    ctx->lighting.begin_primitive();  // no per-vertex materials yet (gl_lighting.cpp)
 }
 
 GLAPI void GLAPIENTRY glEnd(void) {
@@ -139,5 +149,67 @@ FIXPIPE_TEXCOORD(i, GLint)
 FIXPIPE_TEXCOORD(f, GLfloat)
 FIXPIPE_TEXCOORD(d, GLdouble)
 #undef FIXPIPE_TEXCOORD
+
+// glMultiTexCoord{1,2,3,4}{s,i,f,d}[v] (and the ARB names): unit `target`'s current coordinates;
+// an enum that names no unit is GL_INVALID_ENUM.
+static void set_multi_texcoord(GLenum target, float s, float t, float r, float q) {
+    Context* ctx = context();
+    if (!ctx) return;
+    if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + static_cast<GLenum>(limits::kTextureUnits))
+        return error(ctx, GL_INVALID_ENUM);
+    ctx->current.texcoord[target - GL_TEXTURE0] = {s, t, r, q};
+}
+#define FIXPIPE_MULTITEXCOORD(suffix, T, ARB)                                                                 \
+    GLAPI void GLAPIENTRY glMultiTexCoord1##suffix##ARB(GLenum u, T s) { set_multi_texcoord(u, value(s), 0.0f, 0.0f, 1.0f); } \
+    GLAPI void GLAPIENTRY glMultiTexCoord2##suffix##ARB(GLenum u, T s, T t) {                                \
+        set_multi_texcoord(u, value(s), value(t), 0.0f, 1.0f);                                               \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glMultiTexCoord3##suffix##ARB(GLenum u, T s, T t, T r) {                           \
+        set_multi_texcoord(u, value(s), value(t), value(r), 1.0f);                                           \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glMultiTexCoord4##suffix##ARB(GLenum u, T s, T t, T r, T q) {                      \
+        set_multi_texcoord(u, value(s), value(t), value(r), value(q));                                       \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glMultiTexCoord1##suffix##v##ARB(GLenum u, const T* v) { if (v) set_multi_texcoord(u, value(v[0]), 0.0f, 0.0f, 1.0f); } \
+    GLAPI void GLAPIENTRY glMultiTexCoord2##suffix##v##ARB(GLenum u, const T* v) {                          \
+        if (v) set_multi_texcoord(u, value(v[0]), value(v[1]), 0.0f, 1.0f);                                  \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glMultiTexCoord3##suffix##v##ARB(GLenum u, const T* v) {                          \
+        if (v) set_multi_texcoord(u, value(v[0]), value(v[1]), value(v[2]), 1.0f);                           \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glMultiTexCoord4##suffix##v##ARB(GLenum u, const T* v) {                          \
+        if (v) set_multi_texcoord(u, value(v[0]), value(v[1]), value(v[2]), value(v[3]));                    \
+    }
+FIXPIPE_MULTITEXCOORD(s, GLshort, )
+FIXPIPE_MULTITEXCOORD(i, GLint, )
+FIXPIPE_MULTITEXCOORD(f, GLfloat, )
+FIXPIPE_MULTITEXCOORD(d, GLdouble, )
+FIXPIPE_MULTITEXCOORD(s, GLshort, ARB)
+FIXPIPE_MULTITEXCOORD(i, GLint, ARB)
+FIXPIPE_MULTITEXCOORD(f, GLfloat, ARB)
+FIXPIPE_MULTITEXCOORD(d, GLdouble, ARB)
+#undef FIXPIPE_MULTITEXCOORD
+
+// glRect{s,i,f,d}[v]: GL 1.5 section 2.10, a polygon with the current attributes.
+#define FIXPIPE_RECT(suffix, T)                                                                              \
+    GLAPI void GLAPIENTRY glRect##suffix(T x1, T y1, T x2, T y2) {                                           \
+        Context* ctx = context();                                                                            \
+        if (!ctx) return;                                                                                    \
+        if (ctx->immediate.inside_begin_end) return error(ctx, GL_INVALID_OPERATION);                        \
+        glBegin(GL_POLYGON);                                                                                 \
+        emit_vertex(value(x1), value(y1), 0.0f, 1.0f);                                                       \
+        emit_vertex(value(x2), value(y1), 0.0f, 1.0f);                                                       \
+        emit_vertex(value(x2), value(y2), 0.0f, 1.0f);                                                       \
+        emit_vertex(value(x1), value(y2), 0.0f, 1.0f);                                                       \
+        glEnd();                                                                                             \
+    }                                                                                                        \
+    GLAPI void GLAPIENTRY glRect##suffix##v(const T* v1, const T* v2) {                                      \
+        if (v1 && v2) glRect##suffix(v1[0], v1[1], v2[0], v2[1]);                                            \
+    }
+FIXPIPE_RECT(s, GLshort)
+FIXPIPE_RECT(i, GLint)
+FIXPIPE_RECT(f, GLfloat)
+FIXPIPE_RECT(d, GLdouble)
+#undef FIXPIPE_RECT
 
 }  // extern "C"

@@ -12,6 +12,9 @@ using fixpipe::api::error;
 
 namespace fixpipe::api {
 
+bool* texture_capability(Context& ctx, GLenum cap);  // gl_texture.cpp
+const ArrayPointer* find_client_array(Context& ctx, GLenum array);  // gl_arrays.cpp
+
 // The boolean a capability enum controls, or null for an unknown capability.
 bool* capability(Context& ctx, GLenum cap) {
     switch (cap) {
@@ -25,8 +28,9 @@ bool* capability(Context& ctx, GLenum cap) {
         case GL_LINE_SMOOTH: return &ctx.raster.line_smooth;
         case GL_POLYGON_SMOOTH: return &ctx.raster.polygon_smooth;
         case GL_LIGHTING: return &ctx.lighting_enabled;
-        case GL_TEXTURE_1D: return &ctx.texture_1d_enabled;
-        case GL_TEXTURE_2D: return &ctx.texture_2d_enabled;
+        case GL_LIGHT0: case GL_LIGHT1: case GL_LIGHT2: case GL_LIGHT3:
+        case GL_LIGHT4: case GL_LIGHT5: case GL_LIGHT6: case GL_LIGHT7:
+            return &ctx.lighting.lights[cap - GL_LIGHT0].enabled;
         case GL_BLEND: return &ctx.blend_enabled;
         case GL_ALPHA_TEST: return &ctx.alpha_test_enabled;
         case GL_STENCIL_TEST: return &ctx.stencil_test_enabled;
@@ -35,9 +39,17 @@ bool* capability(Context& ctx, GLenum cap) {
         case GL_POLYGON_OFFSET_FILL: return &ctx.polygon_offset_fill;
         case GL_POLYGON_OFFSET_LINE: return &ctx.polygon_offset_line;
         case GL_POLYGON_OFFSET_POINT: return &ctx.polygon_offset_point;
-        default: return nullptr;
+        case GL_COLOR_LOGIC_OP: return &ctx.fragment_ops.logic.enabled;
+        case GL_LINE_STIPPLE: return &ctx.fragment_ops.stipple.line_enabled;
+        case GL_POLYGON_STIPPLE: return &ctx.fragment_ops.stipple.polygon_enabled;
+        case GL_CLIP_PLANE0: case GL_CLIP_PLANE0 + 1: case GL_CLIP_PLANE0 + 2: case GL_CLIP_PLANE0 + 3:
+        case GL_CLIP_PLANE0 + 4: case GL_CLIP_PLANE0 + 5: case GL_CLIP_PLANE0 + 6: case GL_CLIP_PLANE0 + 7:
+            return &ctx.fragment_ops.clip.enabled[cap - GL_CLIP_PLANE0];
+        default: return texture_capability(ctx, cap);  // per-unit texturing enables (api/gl_texture.cpp)
     }
 }
+
+void track_color_material(Context& ctx);  // gl_lighting.cpp
 
 }  // namespace fixpipe::api
 
@@ -49,6 +61,8 @@ void set_capability(GLenum cap, bool value) {
     bool* flag = fixpipe::api::capability(*ctx, cap);
     if (!flag) return error(ctx, GL_INVALID_ENUM);
     *flag = value;
+    // Enabling GL_COLOR_MATERIAL copies the current colour into the tracked material terms at once.
+    if (cap == GL_COLOR_MATERIAL && value) fixpipe::api::track_color_material(*ctx);  // gl_lighting.cpp
 }
 
 bool decode_compare(GLenum func, CompareFunc& out) {
@@ -109,6 +123,7 @@ GLAPI void GLAPIENTRY glDisable(GLenum cap) { set_capability(cap, false); }
 GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return GL_FALSE;
+    if (const ArrayPointer* array = fixpipe::api::find_client_array(*ctx, cap)) return array->enabled ? GL_TRUE : GL_FALSE;
     bool* flag = fixpipe::api::capability(*ctx, cap);
     if (!flag) {
         error(ctx, GL_INVALID_ENUM);

@@ -3,10 +3,13 @@
 
 #include <array>
 
+#include "fragment/fragment_config.hpp"
 #include "fragment/fragment_span.hpp"
 #include "framebuffer/framebuffer.hpp"
 
 namespace fixpipe {
+
+struct TextureStage;  // fragment/texture_env.hpp
 
 struct FragmentState {
     ColorBuffer* color = nullptr;
@@ -15,6 +18,11 @@ struct FragmentState {
     CompareFunc depth_func = CompareFunc::Less;
     bool depth_write = true;
     std::array<bool, 4> color_mask{true, true, true, true};
+    bool color_sum = false;  // colour sum (3.9): add the secondary colour's RGB (separate specular)
+    // Alpha/stencil tests, fog, blending, logic op, polygon offset and stipple (fragment_config.hpp).
+    FragmentOpsConfig ops;
+    // Texturing (3.8): the batch's enabled units, samplers and environments; null when none.
+    const TextureStage* texture = nullptr;
 };
 
 // Colours of the fragments of one span as they move through the stages: float RGBA until the

@@ -31,18 +31,20 @@ struct FragmentSpan {
 };
 
 // Fill z and the live varyings of a span from planes (perspective-correct: each varying plane is
-// premultiplied by 1/w and divided by the interpolated 1/w), or from constant values when
-// `planes` is null.
+// premultiplied by 1/w and multiplied back by the reciprocal of the interpolated 1/w), or from
+// constant values when `planes` is null.
 inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z_plane,
                              const raster::AttributePlane& w_plane, const VaryingSet& vs,
                              const raster::AttributePlane* planes, const float* constant) {
     const int n = span.length;
     const float fy = static_cast<float>(span.row);
-    float oow[FragmentSpan::kMaxLength];
+    // w = 1 / (interpolated 1/w), one true division per pixel; each varying is then multiplied
+    // by it, as llvmpipe's interpolator does.
+    float w[FragmentSpan::kMaxLength];
     for (int i = 0; i < n; ++i) {
         const float fx = static_cast<float>(span.x + i);
         span.z[i] = z_plane.at(fx, fy);
-        oow[i] = w_plane.at(fx, fy);
+        w[i] = 1.0f / w_plane.at(fx, fy);
     }
     for (int j = 0; j < vs.count; ++j) {
         const int k = vs.slot[j];
@@ -51,7 +53,7 @@ inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z
             for (int i = 0; i < n; ++i) out[i] = constant[k];
         } else {
             const raster::AttributePlane p = planes[k];
-            for (int i = 0; i < n; ++i) out[i] = p.at(static_cast<float>(span.x + i), fy) / oow[i];
+            for (int i = 0; i < n; ++i) out[i] = p.at(static_cast<float>(span.x + i), fy) * w[i];
         }
     }
 }

@@ -49,6 +49,20 @@ void store(std::uint8_t* dst, PixelType t, float v) {
     }
 }
 
+// Depth values to integer types replicate the stored bits into the wider type (Mesa:
+// (d << 8) | (d >> 16) for 24 bits into 32), or keep the top bits of a narrower one; float and
+// signed types use the fraction d / (2^n - 1).
+void store_depth(std::uint8_t* dst, PixelType t, const DepthBuffer& db, std::uint32_t d) {
+    const bool z16 = db.format == DepthFormat::Z16;
+    const std::uint32_t d32 = z16 ? (d << 16) | d : (d << 8) | (d >> 16);
+    switch (t) {
+        case PixelType::UnsignedInt: std::memcpy(dst, &d32, 4); return;
+        case PixelType::UnsignedShort: { const auto v = static_cast<std::uint16_t>(d32 >> 16); std::memcpy(dst, &v, 2); return; }
+        case PixelType::UnsignedByte: *dst = static_cast<std::uint8_t>(d32 >> 24); return;
+        default: store(dst, t, static_cast<float>(static_cast<double>(d) / db.max_value())); return;
+    }
+}
+
 }  // namespace
 
 void read_pixels(const Framebuffer& fb, int x, int y, int width, int height, PixelFormat f, PixelType t,
@@ -69,8 +83,7 @@ void read_pixels(const Framebuffer& fb, int x, int y, int width, int height, Pix
             if (gx < 0 || gx >= fb_w) continue;
             std::uint8_t* out = out_row + static_cast<std::size_t>(i) * n * s;
             if (f == PixelFormat::DepthComponent) {
-                const double z = static_cast<double>(fb.depth.get(static_cast<int>(gx), row)) / fb.depth.max_value();
-                store(out, t, static_cast<float>(z));
+                store_depth(out, t, fb.depth, fb.depth.get(static_cast<int>(gx), row));
                 continue;
             }
             const std::uint8_t* p = cb.address(static_cast<int>(gx), row);

@@ -2,6 +2,8 @@
 
 #include "primitive/clip.hpp"
 #include "raster/line_point.hpp"
+#include "raster/line_stipple.hpp"
+#include "raster/polygon_offset.hpp"
 
 namespace fixpipe {
 
@@ -35,12 +37,21 @@ public:
         if (any & kClipInvalid) return;
         if (a.clip_mask & b.clip_mask & c.clip_mask) return;  // wholly outside one plane
         const PipelineVertex* flat = s_.flat_shading ? &v_[i2] : nullptr;
-        if (!any) {
+        // User clip planes (issue 6): bits kUserClipShift + i, clipped after the frustum planes.
+        std::uint32_t user_any = 0;
+        if (s_.frag_ops.clip.count) {
+            const std::uint32_t ua = user_clip_mask(a, s_.frag_ops.clip), ub = user_clip_mask(b, s_.frag_ops.clip),
+                                uc = user_clip_mask(c, s_.frag_ops.clip);
+            if (ua & ub & uc) return;
+            user_any = ua | ub | uc;
+        }
+        if (!any && !user_any) {
             window_triangle(a, b, c, flat, true, true);
             return;
         }
         ClippedPolygon poly;
-        clip_triangle(a, b, c, any, s_.viewport, poly);
+        if (user_any) clip_triangle_user(a, b, c, any | user_any, s_.frag_ops.clip, s_.viewport, poly);
+        else clip_triangle(a, b, c, any, s_.viewport, poly);
         // Fan from vertex 0 (the provoking vertex), in the order Mesa's clipper emits.
         for (int i = 2; i < poly.count; ++i)
             window_triangle(poly.v[i - 1], poly.v[i], poly.v[0], flat, i == 2, i == poly.count - 1);
@@ -56,22 +67,31 @@ public:
         opt.varyings = &s_.varyings;
         opt.flat = s_.flat_shading ? &b : nullptr;  // lines: the second vertex
         opt.width = s_.line_width;
-        if (!any) {
-            raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
+        std::uint32_t user_any = 0;
+        if (s_.frag_ops.clip.count) {  // user clip planes (issue 6)
+            const std::uint32_t ua = user_clip_mask(a, s_.frag_ops.clip), ub = user_clip_mask(b, s_.frag_ops.clip);
+            if (ua & ub) return;
+            user_any = ua | ub;
+        }
+        if (!any && !user_any) {
+            draw_line(a, b, opt);
             return;
         }
         PipelineVertex ca, cb;
-        if (clip_line(a, b, s_.viewport, ca, cb)) {
-            raster::rasterize_line(ca, cb, s_.clip_rect, opt, sink_);
+        if (user_any ? clip_line_user(a, b, any | user_any, s_.frag_ops.clip, s_.viewport, ca, cb)
+                     : clip_line(a, b, s_.viewport, ca, cb)) {
+            draw_line(ca, cb, opt);
         }
     }
 
     void point(int i) {
         const PipelineVertex& v = v_[i];
         if (v.clip_mask) return;  // a point outside the view volume is discarded whole
+        if (s_.frag_ops.clip.count && user_clip_mask(v, s_.frag_ops.clip)) return;  // or outside a user plane
         raster::PointOptions opt;
         opt.varyings = &s_.varyings;
         opt.size = s_.point_size;
+        opt.flat = s_.flat_shading;
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
 
@@ -83,7 +103,7 @@ private:
         raster::TriangleOptions opt = tri_;
         opt.flat = flat;
         if (!unfilled_) {
-            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            fill_triangle(a, b, c, opt);
             return;
         }
         // Unfilled modes decide facing in float on window coordinates, as Mesa's draw stages do.
@@ -98,28 +118,70 @@ private:
         const PolygonMode mode = front ? s_.front_mode : s_.back_mode;
         if (mode == PolygonMode::Fill) {
             opt.cull = raster::CullMode::None;
-            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            fill_triangle(a, b, c, opt);
             return;
         }
         // In a fan (a, b, c) = (p[i-1], p[i], p[0]): a->b is a polygon edge; b->c only for the last
         // triangle; c->a only for the first.
         const bool draw_ab = a.edge_flag, draw_bc = last_in_fan && b.edge_flag, draw_ca = first_in_fan && c.edge_flag;
+        // Polygon offset of modes LINE and POINT (issue 6): Mesa's draw stage offsets the vertices.
+        PipelineVertex off_v[3] = {a, b, c};
+        if (mode == PolygonMode::Line ? s_.frag_ops.offset.line : s_.frag_ops.offset.point) {
+            const float o = raster::unfilled_offset(a, b, c, s_.frag_ops.offset);
+            for (PipelineVertex& ov : off_v) raster::offset_vertex(ov, o);
+        }
         if (mode == PolygonMode::Line) {
             raster::LineOptions lo;
             lo.varyings = &s_.varyings;
             lo.flat = flat;
             lo.width = s_.line_width;
-            if (draw_ab) raster::rasterize_line(a, b, s_.clip_rect, lo, sink_);
-            if (draw_bc) raster::rasterize_line(b, c, s_.clip_rect, lo, sink_);
-            if (draw_ca) raster::rasterize_line(c, a, s_.clip_rect, lo, sink_);
+            stipple_counter_ = 0;  // line stipple restarts with each polygon (issue 6)
+            // Mesa draws the outline starting with the edge that leaves the provoking vertex (the
+            // third); later edges overwrite shared pixels, so the order is part of the picture.
+            if (draw_ca) draw_line(off_v[2], off_v[0], lo);
+            if (draw_ab) draw_line(off_v[0], off_v[1], lo);
+            if (draw_bc) draw_line(off_v[1], off_v[2], lo);
         } else {
             raster::PointOptions po;
             po.varyings = &s_.varyings;
             po.size = s_.point_size;
-            if (draw_ab) raster::rasterize_point(flat_copy(a, flat), s_.clip_rect, po, sink_);
-            if (draw_bc) raster::rasterize_point(flat_copy(b, flat), s_.clip_rect, po, sink_);
-            if (draw_ca) raster::rasterize_point(flat_copy(c, flat), s_.clip_rect, po, sink_);
+            po.flat = flat != nullptr;
+            if (draw_ca) raster::rasterize_point(flat_copy(off_v[2], flat), s_.clip_rect, po, sink_);
+            if (draw_ab) raster::rasterize_point(flat_copy(off_v[0], flat), s_.clip_rect, po, sink_);
+            if (draw_bc) raster::rasterize_point(flat_copy(off_v[1], flat), s_.clip_rect, po, sink_);
         }
+    }
+
+    // A line in window coordinates, cut into dashes when line stipple is on (issue 6).
+    void draw_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
+        if (!s_.frag_ops.line_stipple.enabled) {
+            raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
+            return;
+        }
+        raster::stipple_line(a, b, s_.frag_ops.line_stipple, stipple_counter_,
+                             [&](const PipelineVertex& p, const PipelineVertex& q) {
+                                 raster::rasterize_line(p, q, s_.clip_rect, opt, sink_);
+                             });
+    }
+
+    // A filled triangle, with polygon offset and polygon stipple when enabled (issue 6).
+    void fill_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
+                       const raster::TriangleOptions& opt) {
+        const PrimitiveOpsConfig& ops = s_.frag_ops;
+        if (!ops.offset.fill && !ops.polygon_stipple) {
+            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            return;
+        }
+        FragmentState fs = s_.fragment;
+        fs.ops.polygon_stipple = ops.polygon_stipple;
+        const FragmentSink sink{&fs};
+        if (!ops.offset.fill) {
+            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink);
+            return;
+        }
+        // Filled triangles: the offset is added to each fragment's z before the clamp (rules section 4).
+        fs.ops.z_offset = raster::fill_offset(a, b, c, ops.offset);
+        raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink);
     }
 
     PipelineVertex flat_copy(const PipelineVertex& v, const PipelineVertex* flat) const {
@@ -134,6 +196,10 @@ private:
     FragmentSink sink_;
     raster::TriangleOptions tri_;
     bool unfilled_ = false;
+    int stipple_counter_ = 0;  // line stipple position along a strip (issue 6)
+
+public:
+    void reset_stipple() { stipple_counter_ = 0; }
 };
 
 }  // namespace
@@ -144,6 +210,7 @@ void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<
     for (PipelineVertex& pv : v) {
         if (pv.clip_mask == 0) s.viewport.project(pv);
         else any_clipped = true;
+        if (s.frag_ops.clip.count && user_clip_mask(pv, s.frag_ops.clip)) any_clipped = true;  // user planes (issue 6)
     }
     PrimitiveRasterizer r(s, v);
     // Quads: which diagonal (rules section 2).
@@ -154,7 +221,10 @@ void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<
             for (int i = 0; i < n; ++i) r.point(i);
             break;
         case PrimitiveMode::Lines:
-            for (int i = 0; i + 1 < n; i += 2) r.line(i, i + 1);
+            for (int i = 0; i + 1 < n; i += 2) {
+                r.reset_stipple();  // each separate segment restarts the stipple pattern
+                r.line(i, i + 1);
+            }
             break;
         case PrimitiveMode::LineStrip:
             for (int i = 0; i + 1 < n; ++i) r.line(i, i + 1);
@@ -191,9 +261,9 @@ void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<
         case PrimitiveMode::QuadStrip:
             // Quad (i+2, i, i+1, i+3) keeps GL's winding with the provoking vertex i+3 last.
             for (int i = 0; i + 3 < n; i += 2) {
-                if (direct_quads) {
-                    r.triangle(i + 2, i, i + 1, kEdge01 | kEdge12);
-                    r.triangle(i + 2, i + 1, i + 3, kEdge12 | kEdge20);
+                if (direct_quads) {  // as llvmpipe's direct path: (i, i+1, i+3), (i, i+3, i+2)
+                    r.triangle(i, i + 1, i + 3, kEdge01 | kEdge12);
+                    r.triangle(i, i + 3, i + 2, kEdge12 | kEdge20);
                 } else {
                     r.triangle(i + 2, i, i + 3, kEdge01 | kEdge20);
                     r.triangle(i, i + 1, i + 3, kEdge01 | kEdge12);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fragment/fragment_ops.hpp"
+#include "primitive/primitive_ops.hpp"
 #include "primitive/viewport.hpp"
 #include "raster/raster_common.hpp"
 #include "raster/triangle.hpp"
@@ -31,6 +32,7 @@ struct PrimitiveState {
     // (0,1,3),(1,2,3) (rules section 2).
     bool indexed = false;
     FragmentState fragment;
+    PrimitiveOpsConfig frag_ops;  // issue 6: polygon offset, user clip planes, line/polygon stipple
 };
 
 // Send vertices [0, count) of `vertices` (already through the vertex stage, window coordinates

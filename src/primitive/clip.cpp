@@ -87,6 +87,7 @@ bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportT
     for (int plane = 0; plane < 6; ++plane) {
         if (!(mask & (1u << plane))) continue;
         const float dp0 = clip_distance(a, plane), dp1 = clip_distance(b, plane);
+        if (dp0 < 0.0f && dp1 < 0.0f) return false;  // wholly outside this plane
         if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
         if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
         if (t0 + t1 >= 1.0f) return false;
@@ -95,6 +96,88 @@ bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportT
     out_b = b;
     if (a.clip_mask) interpolate(out_a, t0, a, b, vp);
     if (b.clip_mask) interpolate(out_b, t1, b, a, vp);
+    return true;
+}
+
+// ---- User clip planes (issue 6): the same algorithms over frustum planes then user planes ----
+
+namespace {
+
+// Distance to frustum plane p (0-5) or user plane p - kUserClipShift.
+float plane_distance(const PipelineVertex& v, int p, const UserClipConfig& user) {
+    if (p < kUserClipShift) return clip_distance(v, p);
+    const float* e = user.plane[p - kUserClipShift];
+    return ((v.eye[0] * e[0] + v.eye[1] * e[1]) + v.eye[2] * e[2]) + v.eye[3] * e[3];
+}
+
+}  // namespace
+
+std::uint32_t user_clip_mask(const PipelineVertex& v, const UserClipConfig& user) {
+    std::uint32_t m = 0;
+    for (int i = 0; i < user.count; ++i)
+        if (plane_distance(v, kUserClipShift + i, user) < 0.0f) m |= 1u << (kUserClipShift + i);
+    return m;
+}
+
+void clip_triangle_user(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint32_t mask,
+                        const UserClipConfig& user, const ViewportTransform& vp, ClippedPolygon& result) {
+    PipelineVertex lists[2][kMaxClippedVertices + 1];
+    int n = 3;
+    lists[0][0] = c;
+    lists[0][1] = a;
+    lists[0][2] = b;
+    int in = 0;
+    while (mask && n >= 3) {
+        const int plane = std::countr_zero(mask);
+        mask &= ~(1u << plane);
+        PipelineVertex* src = lists[in];
+        PipelineVertex* dst = lists[in ^ 1];
+        int out_count = 0;
+        src[n] = src[0];
+        const PipelineVertex* prev = &src[0];
+        float dp_prev = plane_distance(*prev, plane, user);
+        for (int i = 1; i <= n; ++i) {
+            const PipelineVertex& cur = src[i];
+            const float dp = plane_distance(cur, plane, user);
+            if (!(dp_prev < 0.0f)) dst[out_count++] = *prev;
+            if (different_signs(dp, dp_prev)) {
+                PipelineVertex& nv_out = dst[out_count++];
+                if (dp < 0.0f) {
+                    const float t = dp / (dp - dp_prev);
+                    interpolate(nv_out, t, cur, *prev, vp);
+                    nv_out.edge_flag = false;
+                } else {
+                    const float t = dp_prev / (dp_prev - dp);
+                    interpolate(nv_out, t, *prev, cur, vp);
+                    nv_out.edge_flag = prev->edge_flag;
+                }
+            }
+            prev = &cur;
+            dp_prev = dp;
+        }
+        n = out_count;
+        in ^= 1;
+    }
+    result.count = n >= 3 ? n : 0;
+    for (int i = 0; i < result.count; ++i) result.v[i] = lists[in][i];
+}
+
+bool clip_line_user(const PipelineVertex& a, const PipelineVertex& b, std::uint32_t mask, const UserClipConfig& user,
+                    const ViewportTransform& vp, PipelineVertex& out_a, PipelineVertex& out_b) {
+    float t0 = 0.0f, t1 = 0.0f;
+    for (std::uint32_t m = mask; m; m &= m - 1) {
+        const int plane = std::countr_zero(m);
+        const float dp0 = plane_distance(a, plane, user), dp1 = plane_distance(b, plane, user);
+        if (dp0 < 0.0f && dp1 < 0.0f) return false;
+        if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
+        if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
+        if (t0 + t1 >= 1.0f) return false;
+    }
+    out_a = a;
+    out_b = b;
+    // An endpoint inside every plane keeps its projected window position.
+    if (t0 > 0.0f || a.clip_mask) interpolate(out_a, t0, a, b, vp);
+    if (t1 > 0.0f || b.clip_mask) interpolate(out_b, t1, b, a, vp);
     return true;
 }
 

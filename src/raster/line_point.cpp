@@ -37,15 +37,22 @@ void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const Point
     const PixelRect r = aliased_point_rect(v.window[0], v.window[1], opt.size);
     const int x0 = std::max(r.x0, clip.x0), x1 = std::min(r.x1, clip.x1);
     const int y0 = std::max(r.y0, clip.y0), y1 = std::min(r.y1, clip.y1);
-    // A point's attributes are constant: the vertex's values, z included.
+    // A point's attributes are constant planes, still perspective-premultiplied as llvmpipe sets
+    // them up: each varying arrives as (c * 1/w) * (1 / (1/w)), which is not always c. z is the
+    // vertex's window z exactly.
+    const float oow = v.window[3];
     const AttributePlane z_plane{0.0f, 0.0f, v.window[2]};
-    const AttributePlane w_plane{0.0f, 0.0f, 1.0f};
+    const AttributePlane w_plane{0.0f, 0.0f, oow};
+    AttributePlane planes[kMaxVaryings];
+    const VaryingSet& vs = *opt.varyings;
+    for (int j = 0; j < vs.count; ++j) planes[vs.slot[j]] = AttributePlane{0.0f, 0.0f, v.varying[vs.slot[j]] * oow};
     FragmentSpan span;
     span.w_plane = w_plane;
+    span.planes = opt.flat ? nullptr : planes;
     for (int py = y0; py < y1; ++py) {
         for (int x = x0; x < x1; x += FragmentSpan::kMaxLength) {
             span.begin(x, py, std::min(FragmentSpan::kMaxLength, x1 - x));
-            interpolate_span(span, z_plane, w_plane, *opt.varyings, nullptr, v.varying);
+            interpolate_span(span, z_plane, w_plane, vs, opt.flat ? nullptr : planes, v.varying);
             sink(span);
         }
     }

@@ -22,6 +22,7 @@ void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const Pixe
 struct PointOptions {
     const VaryingSet* varyings = nullptr;
     float size = 1.0f;
+    bool flat = false;  // flat shading: varyings are constant, not perspective-corrected
 };
 
 void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const FragmentSink& sink);

@@ -9,9 +9,13 @@
 #include <vector>
 
 #include "framebuffer/framebuffer.hpp"
+#include "state/client_state.hpp"
+#include "state/fragment_state.hpp"
 #include "state/gl_types.hpp"
+#include "state/lighting_state.hpp"
 #include "state/limits.hpp"
 #include "state/matrix.hpp"
+#include "state/texture_state.hpp"
 #include "vertex/vertex_batch.hpp"
 
 namespace fixpipe {
@@ -86,6 +90,9 @@ struct ImmediateState {
     // A GL_LINE_LOOP longer than one batch is drawn as strips; its first vertex closes it at glEnd.
     bool loop_continued = false;
     SubmittedVertex loop_first{};
+    // glDrawElements feeds its vertices through this batch too; indexed draws split quads along the
+    // other diagonal (rules section 2).
+    bool indexed = false;
 };
 
 struct Context {
@@ -121,6 +128,18 @@ struct Context {
     bool lighting_enabled = false, texture_2d_enabled = false, texture_1d_enabled = false, blend_enabled = false,
          alpha_test_enabled = false, stencil_test_enabled = false, fog_enabled = false, color_material_enabled = false,
          polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
+    // Lights, materials, light model, colour material (state/lighting_state.hpp); the GL_LIGHTING and
+    // GL_COLOR_MATERIAL enables are lighting_enabled and color_material_enabled above.
+    LightingState lighting;
+    // Per-fragment operations, offset, stipple and user clip planes (state/fragment_state.hpp).
+    FragmentOpsState fragment_ops;
+    // Texture objects and per-unit texturing state (state/texture_state.hpp); the GL_TEXTURE_1D/2D
+    // and texgen enables are per unit there.
+    TextureState texture;
+
+    // Vertex arrays and buffer objects (state/client_state.hpp).
+    ClientArrays arrays;
+    BufferObjects buffers;
 
     // Drawing surface.
     ColorFormat color_format;

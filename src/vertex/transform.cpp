@@ -43,10 +43,24 @@ void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std:
         for (int c = 0; c < 4; ++c) v.varying[kVaryingColor + c] = clamp01(s.color[c]);
         for (int c = 0; c < 4; ++c) v.varying[kVaryingSecondary + c] = 0.0f;
         for (int c = 0; c < 8; ++c) v.back_color[c] = v.varying[c];
+        // Lit (section 2.14.1, vertex/lighting.cpp): primary and secondary colour of both faces.
+        if (state.lighting) {
+            LitColors lit;
+            shade_vertex(*state.lighting, v.eye, s.normal.data(), s.color.data(), s.material, lit);
+            const bool two = state.lighting->two_side;
+            for (int c = 0; c < 4; ++c) {
+                v.varying[kVaryingColor + c] = lit.front_primary[c];
+                v.varying[kVaryingSecondary + c] = lit.front_secondary[c];
+                v.back_color[c] = two ? lit.back_primary[c] : lit.front_primary[c];
+                v.back_color[4 + c] = two ? lit.back_secondary[c] : lit.front_secondary[c];
+            }
+        }
 
         // Texture coordinates (section 2.11.4-2.11.5): unit u's current coordinates.
         for (int u = 0; u < limits::kTextureUnits; ++u)
             for (int c = 0; c < 4; ++c) v.varying[kVaryingTexcoord + 4 * u + c] = s.texcoord[u][c];
+        // Units that texture this batch: texgen, then the unit's texture matrix (vertex/texgen.cpp).
+        if (state.texcoords) compute_texcoords(*state.texcoords, s, v.eye, v);
 
         // Fog coordinate (section 3.10): the eye-space distance approximation |z_eye|.
         v.varying[kVaryingFog] = std::fabs(v.eye[2]);

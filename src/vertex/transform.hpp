@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "state/matrix.hpp"
+#include "vertex/lighting.hpp"
 #include "vertex/pipeline_vertex.hpp"
+#include "vertex/texgen.hpp"
 #include "vertex/vertex_batch.hpp"
 
 namespace fixpipe {
@@ -12,6 +14,8 @@ namespace fixpipe {
 struct VertexStageState {
     Matrix modelview;
     Matrix modelview_projection;  // projection * modelview, computed once per batch
+    const LightingSetup* lighting = nullptr;  // GL_LIGHTING on: the batch's lighting (vertex/lighting.hpp)
+    const TexCoordStage* texcoords = nullptr;  // textured units: texgen and texture matrix (vertex/texgen.hpp)
 };
 
 // clip = ((x*c0 + y*c1) + z*c2) + w*c3 with the columns c of the MVP matrix (rules section 6).

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "state/limits.hpp"
@@ -16,6 +17,8 @@ struct SubmittedVertex {
     std::array<float, 3> normal;
     std::array<std::array<float, 4>, limits::kTextureUnits> texcoord;
     bool edge_flag;
+    // Index into LightingState::vertex_materials when glMaterial was called inside glBegin/glEnd.
+    std::uint32_t material = 0;
 };
 
 using VertexBatch = std::vector<SubmittedVertex>;

@@ -1,0 +1,481 @@
+// Raster position and pixel rectangles (GL 1.5 sections 2.13, 3.6, 3.7, 4.3.3): glRasterPos*,
+// glWindowPos*, glBitmap, glDrawPixels, glCopyPixels, glPixelZoom, glPixelTransfer*, glPixelMap*.
+// Validation and unpacking happen here; the fragments come from framebuffer/pixel_rect.cpp and go
+// through the same per-fragment pipeline as primitives.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "api/api_support.hpp"
+#include "api/fragment_dispatch.hpp"
+#include "framebuffer/pixel_rect.hpp"
+#include "fragment/tests.hpp"
+#include "primitive/assembly.hpp"
+#include "primitive/clip.hpp"
+
+using namespace fixpipe;
+using fixpipe::api::context;
+using fixpipe::api::context_outside_begin_end;
+using fixpipe::api::error;
+
+namespace fixpipe::api {
+PrimitiveState pixel_primitive_state(Context& ctx);                    // draw_dispatch.cpp
+PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv);  // draw_dispatch.cpp
+}  // namespace fixpipe::api
+
+namespace {
+
+float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+// ---- raster position ----
+
+void set_raster_pos(float x, float y, float z, float w) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    const CurrentAttributes& cur = ctx->current;
+    SubmittedVertex sv{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag};
+    PipelineVertex pv = api::raster_pos_vertex(*ctx, sv);
+    RasterPosState& rp = ctx->fragment_ops.raster_pos;
+    PrimitiveOpsConfig ops;
+    api::make_primitive_ops(*ctx, ops);
+    if (pv.clip_mask || (ops.clip.count && user_clip_mask(pv, ops.clip))) {
+        rp.valid = false;
+        return;
+    }
+    const int fb_h = ctx->framebuffer.height();
+    const ViewportTransform vp = ViewportTransform::make(ctx->viewport.x, ctx->viewport.y, ctx->viewport.width,
+                                                         ctx->viewport.height, fb_h, ctx->depth.range_near,
+                                                         ctx->depth.range_far);
+    vp.project(pv);
+    rp.valid = true;
+    rp.window_gl[0] = pv.window[0];
+    rp.window_gl[1] = static_cast<float>(fb_h) - pv.window[1];
+    rp.window_gl[2] = pv.window[2];
+    rp.window_gl[3] = pv.clip[3];
+    for (int c = 0; c < 4; ++c) rp.color[c] = pv.varying[kVaryingColor + c];
+    for (int u = 0; u < limits::kTextureUnits; ++u)
+        for (int c = 0; c < 4; ++c) rp.texcoord[u][c] = pv.varying[kVaryingTexcoord + 4 * u + c];
+    rp.distance = ctx->fragment_ops.fog.source == FogSource::FogCoordinate ? ctx->fragment_ops.current_fog_coord
+                                                                          : std::fabs(pv.eye[2]);
+}
+
+void set_window_pos(float x, float y, float z) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    RasterPosState& rp = ctx->fragment_ops.raster_pos;
+    const double n = ctx->depth.range_near, f = ctx->depth.range_far;
+    rp.valid = true;
+    rp.window_gl[0] = x;
+    rp.window_gl[1] = y;
+    rp.window_gl[2] = static_cast<float>(n + static_cast<double>(clamp01(z)) * (f - n));
+    rp.window_gl[3] = 1.0f;
+    for (int c = 0; c < 4; ++c) rp.color[c] = clamp01(ctx->current.color[c]);
+    rp.texcoord = ctx->current.texcoord;
+    rp.distance = ctx->fragment_ops.fog.source == FogSource::FogCoordinate ? ctx->fragment_ops.current_fog_coord : 0.0f;
+}
+
+// ---- fragments ----
+
+struct PixelDraw {
+    PrimitiveState ps;
+    float constant[kMaxVaryings] = {};
+    PixelRectTarget target;
+};
+
+void prepare_draw(Context& ctx, PixelDraw& d) {
+    d.ps = api::pixel_primitive_state(ctx);
+    const RasterPosState& rp = ctx.fragment_ops.raster_pos;
+    for (int c = 0; c < 4; ++c) d.constant[kVaryingColor + c] = rp.color[c];
+    for (int u = 0; u < limits::kTextureUnits; ++u)
+        for (int c = 0; c < 4; ++c) d.constant[kVaryingTexcoord + 4 * u + c] = rp.texcoord[u][c];
+    d.constant[kVaryingFog] = rp.distance;
+    d.target.fragment = &d.ps.fragment;
+    d.target.clip = d.ps.clip_rect;
+    d.target.varyings = &d.ps.varyings;
+    d.target.constant = d.constant;
+    d.target.z = rp.window_gl[2];
+    d.target.framebuffer_height = ctx.framebuffer.height();
+}
+
+// ---- unpacking ----
+
+enum class Kind { Color, Depth, Stencil, Index };
+
+struct FormatInfo {
+    Kind kind = Kind::Color;
+    int components = 0;
+    int channel[4] = {-1, -1, -1, -1};  // source component of R, G, B, A (-1: default); L -> RGB
+    bool luminance = false;
+};
+
+bool decode_format(GLenum format, FormatInfo& f) {
+    switch (format) {
+        case GL_RED: f.components = 1; f.channel[0] = 0; return true;
+        case GL_GREEN: f.components = 1; f.channel[1] = 0; return true;
+        case GL_BLUE: f.components = 1; f.channel[2] = 0; return true;
+        case GL_ALPHA: f.components = 1; f.channel[3] = 0; return true;
+        case GL_RGB: f.components = 3; f.channel[0] = 0; f.channel[1] = 1; f.channel[2] = 2; return true;
+        case GL_BGR: f.components = 3; f.channel[0] = 2; f.channel[1] = 1; f.channel[2] = 0; return true;
+        case GL_RGBA: f.components = 4; f.channel[0] = 0; f.channel[1] = 1; f.channel[2] = 2; f.channel[3] = 3; return true;
+        case GL_BGRA: f.components = 4; f.channel[0] = 2; f.channel[1] = 1; f.channel[2] = 0; f.channel[3] = 3; return true;
+        case GL_LUMINANCE: f.components = 1; f.luminance = true; return true;
+        case GL_LUMINANCE_ALPHA: f.components = 2; f.luminance = true; f.channel[3] = 1; return true;
+        case GL_DEPTH_COMPONENT: f.kind = Kind::Depth; f.components = 1; return true;
+        case GL_STENCIL_INDEX: f.kind = Kind::Stencil; f.components = 1; return true;
+        case GL_COLOR_INDEX: f.kind = Kind::Index; f.components = 1; return true;
+        default: return false;
+    }
+}
+
+int type_size(GLenum type) {
+    switch (type) {
+        case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
+        case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
+        case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
+        default: return 0;
+    }
+}
+
+// One component: normalized value (colour, depth) or integer value (indices).
+void read_component(const std::uint8_t* p, GLenum type, bool swap, double& normalized, long long& integer) {
+    std::uint8_t b[4];
+    const int n = type_size(type);
+    for (int i = 0; i < n; ++i) b[i] = swap ? p[n - 1 - i] : p[i];
+    switch (type) {
+        case GL_UNSIGNED_BYTE: integer = b[0]; normalized = b[0] / 255.0; return;
+        case GL_BYTE: { const auto v = static_cast<std::int8_t>(b[0]); integer = v; normalized = (2.0 * v + 1.0) / 255.0; return; }
+        case GL_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, b, 2); integer = v; normalized = v / 65535.0; return; }
+        case GL_SHORT: { std::int16_t v; std::memcpy(&v, b, 2); integer = v; normalized = (2.0 * v + 1.0) / 65535.0; return; }
+        case GL_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, b, 4); integer = v; normalized = v / 4294967295.0; return; }
+        case GL_INT: { std::int32_t v; std::memcpy(&v, b, 4); integer = v; normalized = (2.0 * v + 1.0) / 4294967295.0; return; }
+        case GL_FLOAT: { float v; std::memcpy(&v, b, 4); normalized = v; integer = static_cast<long long>(v); return; }
+        default: normalized = 0; integer = 0;
+    }
+}
+
+float map_lookup(const std::vector<float>& map, float c) {
+    const int size = static_cast<int>(map.size());
+    const int i = std::clamp(static_cast<int>(std::lround(clamp01(c) * static_cast<float>(size - 1))), 0, size - 1);
+    return map[static_cast<std::size_t>(i)];
+}
+
+// Pixel transfer of one RGBA colour (GL 1.5 section 3.6.5): scale and bias, colour maps, clamp.
+void transfer_color(const PixelTransferState& pt, float rgba[4]) {
+    for (int c = 0; c < 4; ++c) rgba[c] = rgba[c] * pt.scale[c] + pt.bias[c];
+    if (pt.map_color)
+        for (int c = 0; c < 4; ++c) rgba[c] = map_lookup(pt.maps[6 + c], rgba[c]);
+    for (int c = 0; c < 4; ++c) rgba[c] = clamp01(rgba[c]);
+}
+
+long long shift_index(const PixelTransferState& pt, long long v) {
+    v = pt.index_shift >= 0 ? v << pt.index_shift : v >> -pt.index_shift;
+    return v + pt.index_offset;
+}
+
+float index_map(const std::vector<float>& map, long long index) {
+    const long long size = static_cast<long long>(map.size());
+    return map[static_cast<std::size_t>(index & (size - 1))];  // table sizes are powers of two
+}
+
+struct Unpacked {
+    std::vector<float> rgba, depth;
+    std::vector<std::uint8_t> stencil;
+};
+
+// Unpack a width x height image with the unpack state into colours (after pixel transfer),
+// depths or stencil values.
+void unpack_image(const Context& ctx, int w, int h, const FormatInfo& f, GLenum type, const void* pixels, Unpacked& out) {
+    const PixelStoreState& u = ctx.unpack;
+    const PixelTransferState& pt = ctx.fragment_ops.pixel;
+    const int size = type_size(type);
+    const int group = f.components * size;
+    const int row_pixels = u.row_length > 0 ? u.row_length : w;
+    std::size_t row_bytes = static_cast<std::size_t>(row_pixels) * group;
+    if (size < u.alignment) row_bytes = (row_bytes + u.alignment - 1) / u.alignment * u.alignment;
+    const auto* base = static_cast<const std::uint8_t*>(pixels) + static_cast<std::size_t>(u.skip_rows) * row_bytes +
+                       static_cast<std::size_t>(u.skip_pixels) * group;
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    if (f.kind == Kind::Color || f.kind == Kind::Index) out.rgba.assign(n * 4, 0.0f);
+    if (f.kind == Kind::Depth) out.depth.assign(n, 0.0f);
+    if (f.kind == Kind::Stencil) out.stencil.assign(n, 0);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const std::uint8_t* p = base + j * row_bytes + static_cast<std::size_t>(i) * group;
+            const std::size_t o = static_cast<std::size_t>(j) * w + i;
+            double v[4] = {0, 0, 0, 0};
+            long long iv[4] = {0, 0, 0, 0};
+            for (int c = 0; c < f.components; ++c) read_component(p + c * size, type, u.swap_bytes, v[c], iv[c]);
+            if (f.kind == Kind::Depth) {
+                out.depth[o] = clamp01(static_cast<float>(v[0]) * pt.depth_scale + pt.depth_bias);
+            } else if (f.kind == Kind::Stencil) {
+                long long s = shift_index(pt, iv[0]);
+                if (pt.map_stencil) s = static_cast<long long>(index_map(pt.maps[1], s));
+                out.stencil[o] = static_cast<std::uint8_t>(s & 0xFF);
+            } else if (f.kind == Kind::Index) {
+                const long long idx = shift_index(pt, iv[0]);
+                for (int c = 0; c < 4; ++c) out.rgba[o * 4 + c] = clamp01(index_map(pt.maps[2 + c], idx));
+            } else {
+                float rgba[4] = {0, 0, 0, 1};
+                if (f.luminance) rgba[0] = rgba[1] = rgba[2] = static_cast<float>(v[0]);
+                for (int c = 0; c < 4; ++c)
+                    if (f.channel[c] >= 0) rgba[c] = static_cast<float>(v[f.channel[c]]);
+                transfer_color(pt, rgba);
+                std::copy_n(rgba, 4, &out.rgba[o * 4]);
+            }
+        }
+}
+
+void draw_unpacked(Context& ctx, int x, int y, int w, int h, const FormatInfo& f, const Unpacked& img) {
+    const PixelTransferState& pt = ctx.fragment_ops.pixel;
+    if (f.kind == Kind::Stencil) {
+        const PrimitiveState ps = api::pixel_primitive_state(ctx);
+        draw_stencil_rectangle(ctx.framebuffer.depth, ps.clip_rect, ctx.framebuffer.height(), x, y, pt.zoom_x, pt.zoom_y,
+                               w, h, img.stencil.data(),
+                               static_cast<std::uint8_t>(ctx.fragment_ops.stencil.front.write_mask & 0xFFu));
+        return;
+    }
+    PixelDraw d;
+    prepare_draw(ctx, d);
+    PixelRectImage im;
+    im.width = w;
+    im.height = h;
+    im.rgba = img.rgba.empty() ? nullptr : img.rgba.data();
+    im.depth = img.depth.empty() ? nullptr : img.depth.data();
+    draw_pixel_rectangle(d.target, x, y, pt.zoom_x, pt.zoom_y, im);
+}
+
+int pixel_map_index(GLenum map) {
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) return -1;
+    return static_cast<int>(map - GL_PIXEL_MAP_I_TO_I);
+}
+
+void pixel_map(GLenum map, GLsizei size, const float* values) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    const int m = pixel_map_index(map);
+    if (m < 0) return error(ctx, GL_INVALID_ENUM);
+    if (size < 1 || size > kMaxPixelMapTable) return error(ctx, GL_INVALID_VALUE);
+    // Index maps (I_TO_*, S_TO_S) need a power-of-two size.
+    if ((m <= 5) && (size & (size - 1))) return error(ctx, GL_INVALID_VALUE);
+    if (!values) return;
+    std::vector<float>& t = ctx->fragment_ops.pixel.maps[static_cast<std::size_t>(m)];
+    t.assign(values, values + size);
+    if (m >= 2)
+        for (float& v : t) v = clamp01(v);  // colour maps hold [0, 1]
+}
+
+template <class T, class Convert>
+void get_pixel_map(GLenum map, T* out, Convert convert) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    const int m = pixel_map_index(map);
+    if (m < 0) return error(ctx, GL_INVALID_ENUM);
+    if (!out) return;
+    const std::vector<float>& t = ctx->fragment_ops.pixel.maps[static_cast<std::size_t>(m)];
+    for (std::size_t i = 0; i < t.size(); ++i) out[i] = convert(t[i], m <= 1);
+}
+
+void pixel_transfer(GLenum pname, float v) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    PixelTransferState& pt = ctx->fragment_ops.pixel;
+    switch (pname) {
+        case GL_RED_SCALE: pt.scale[0] = v; return;
+        case GL_GREEN_SCALE: pt.scale[1] = v; return;
+        case GL_BLUE_SCALE: pt.scale[2] = v; return;
+        case GL_ALPHA_SCALE: pt.scale[3] = v; return;
+        case GL_RED_BIAS: pt.bias[0] = v; return;
+        case GL_GREEN_BIAS: pt.bias[1] = v; return;
+        case GL_BLUE_BIAS: pt.bias[2] = v; return;
+        case GL_ALPHA_BIAS: pt.bias[3] = v; return;
+        case GL_DEPTH_SCALE: pt.depth_scale = v; return;
+        case GL_DEPTH_BIAS: pt.depth_bias = v; return;
+        case GL_MAP_COLOR: pt.map_color = v != 0.0f; return;
+        case GL_MAP_STENCIL: pt.map_stencil = v != 0.0f; return;
+        case GL_INDEX_SHIFT: pt.index_shift = static_cast<int>(v); return;
+        case GL_INDEX_OFFSET: pt.index_offset = static_cast<int>(v); return;
+        default: return error(ctx, GL_INVALID_ENUM);
+    }
+}
+
+}  // namespace
+
+#define FIXPIPE_RASTERPOS(suffix, T)                                                                            \
+    GLAPI void GLAPIENTRY glRasterPos2##suffix(T x, T y) { set_raster_pos(static_cast<float>(x), static_cast<float>(y), 0.0f, 1.0f); } \
+    GLAPI void GLAPIENTRY glRasterPos3##suffix(T x, T y, T z) {                                                \
+        set_raster_pos(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), 1.0f);             \
+    }                                                                                                          \
+    GLAPI void GLAPIENTRY glRasterPos4##suffix(T x, T y, T z, T w) {                                           \
+        set_raster_pos(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z), static_cast<float>(w)); \
+    }                                                                                                          \
+    GLAPI void GLAPIENTRY glRasterPos2##suffix##v(const T* v) { if (v) glRasterPos2##suffix(v[0], v[1]); }      \
+    GLAPI void GLAPIENTRY glRasterPos3##suffix##v(const T* v) { if (v) glRasterPos3##suffix(v[0], v[1], v[2]); } \
+    GLAPI void GLAPIENTRY glRasterPos4##suffix##v(const T* v) { if (v) glRasterPos4##suffix(v[0], v[1], v[2], v[3]); }
+
+#define FIXPIPE_WINDOWPOS(suffix, T)                                                                            \
+    GLAPI void APIENTRY glWindowPos2##suffix(T x, T y) { set_window_pos(static_cast<float>(x), static_cast<float>(y), 0.0f); } \
+    GLAPI void APIENTRY glWindowPos3##suffix(T x, T y, T z) {                                                  \
+        set_window_pos(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));                   \
+    }                                                                                                          \
+    GLAPI void APIENTRY glWindowPos2##suffix##v(const T* v) { if (v) glWindowPos2##suffix(v[0], v[1]); }        \
+    GLAPI void APIENTRY glWindowPos3##suffix##v(const T* v) { if (v) glWindowPos3##suffix(v[0], v[1], v[2]); }
+
+extern "C" {
+
+FIXPIPE_RASTERPOS(s, GLshort)
+FIXPIPE_RASTERPOS(i, GLint)
+FIXPIPE_RASTERPOS(f, GLfloat)
+FIXPIPE_RASTERPOS(d, GLdouble)
+FIXPIPE_WINDOWPOS(s, GLshort)
+FIXPIPE_WINDOWPOS(i, GLint)
+FIXPIPE_WINDOWPOS(f, GLfloat)
+FIXPIPE_WINDOWPOS(d, GLdouble)
+
+GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
+                               const GLubyte* bitmap) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    RasterPosState& rp = ctx->fragment_ops.raster_pos;
+    if (!rp.valid) return;
+    if (bitmap && width > 0 && height > 0 && ctx->framebuffer.color.pixels) {
+        // The lower-left corner, as Mesa places it: floor(raster position + 1e-4 - origin).
+        const int x = static_cast<int>(std::floor(rp.window_gl[0] + 0.0001f - xorig));
+        const int y = static_cast<int>(std::floor(rp.window_gl[1] + 0.0001f - yorig));
+        const PixelStoreState& u = ctx->unpack;
+        const int row_pixels = u.row_length > 0 ? u.row_length : width;
+        const std::size_t row_bytes =
+            static_cast<std::size_t>(((row_pixels + 7) / 8 + u.alignment - 1) / u.alignment * u.alignment);
+        std::vector<std::uint8_t> coverage(static_cast<std::size_t>(width) * height);
+        for (int j = 0; j < height; ++j) {
+            const GLubyte* row = bitmap + static_cast<std::size_t>(j + u.skip_rows) * row_bytes;
+            for (int i = 0; i < width; ++i) {
+                const int bit = i + u.skip_pixels;
+                const int shift = u.lsb_first ? (bit % 8) : (7 - bit % 8);
+                coverage[static_cast<std::size_t>(j) * width + i] = (row[bit / 8] >> shift) & 1;
+            }
+        }
+        PixelDraw d;
+        prepare_draw(*ctx, d);
+        PixelRectImage im;
+        im.width = width;
+        im.height = height;
+        im.coverage = coverage.data();
+        draw_pixel_rectangle(d.target, x, y, 1.0f, 1.0f, im);
+    }
+    rp.window_gl[0] += xmove;
+    rp.window_gl[1] += ymove;
+}
+
+GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    FormatInfo f;
+    if (!decode_format(format, f) || type_size(type) == 0) return error(ctx, GL_INVALID_ENUM);
+    const DepthBuffer& db = ctx->framebuffer.depth;
+    if ((f.kind == Kind::Depth && db.format == DepthFormat::None) || (f.kind == Kind::Stencil && db.stencil_bits() == 0))
+        return error(ctx, GL_INVALID_OPERATION);
+    const RasterPosState& rp = ctx->fragment_ops.raster_pos;
+    if (!rp.valid || !pixels || width == 0 || height == 0 || !ctx->framebuffer.color.pixels) return;
+    Unpacked img;
+    unpack_image(*ctx, width, height, f, type, pixels, img);
+    // Mesa rounds the raster position to the nearest pixel corner.
+    draw_unpacked(*ctx, static_cast<int>(std::lround(rp.window_gl[0])), static_cast<int>(std::lround(rp.window_gl[1])),
+                  width, height, f, img);
+}
+
+GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
+    FormatInfo f;
+    switch (type) {
+        case GL_COLOR: f.kind = Kind::Color; break;
+        case GL_DEPTH: f.kind = Kind::Depth; break;
+        case GL_STENCIL: f.kind = Kind::Stencil; break;
+        default: return error(ctx, GL_INVALID_ENUM);
+    }
+    Framebuffer& fb = ctx->framebuffer;
+    if ((f.kind == Kind::Depth && fb.depth.format == DepthFormat::None) || (f.kind == Kind::Stencil && fb.depth.stencil_bits() == 0))
+        return error(ctx, GL_INVALID_OPERATION);
+    const RasterPosState& rp = ctx->fragment_ops.raster_pos;
+    if (!rp.valid || width == 0 || height == 0 || !fb.color.pixels) return;
+    // Read the whole source first (source and destination may overlap). Pixels outside the
+    // framebuffer produce no fragments... here they read as zero, the GL leaves them undefined.
+    const std::size_t n = static_cast<std::size_t>(width) * height;
+    Unpacked img;
+    const PixelTransferState& pt = ctx->fragment_ops.pixel;
+    if (f.kind == Kind::Color) img.rgba.assign(n * 4, 0.0f);
+    if (f.kind == Kind::Depth) img.depth.assign(n, 0.0f);
+    if (f.kind == Kind::Stencil) img.stencil.assign(n, 0);
+    const int W = fb.width(), H = fb.height();
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const int sx = x + i, sy = y + j;
+            if (sx < 0 || sy < 0 || sx >= W || sy >= H) continue;
+            const int row = H - 1 - sy;
+            const std::size_t o = static_cast<std::size_t>(j) * width + i;
+            if (f.kind == Kind::Color) {
+                const std::uint8_t* p = fb.color.address(sx, row);
+                float rgba[4];
+                for (int c = 0; c < 4; ++c) rgba[c] = fb.color.offset[c] >= 0 ? ubyte_to_float(p[fb.color.offset[c]]) : 1.0f;
+                transfer_color(pt, rgba);
+                std::copy_n(rgba, 4, &img.rgba[o * 4]);
+            } else if (f.kind == Kind::Depth) {
+                const float z = static_cast<float>(static_cast<double>(fb.depth.get(sx, row)) / fb.depth.max_value());
+                img.depth[o] = clamp01(z * pt.depth_scale + pt.depth_bias);
+            } else {
+                long long s = shift_index(pt, stencil_get(fb.depth, sx, row));
+                if (pt.map_stencil) s = static_cast<long long>(index_map(pt.maps[1], s));
+                img.stencil[o] = static_cast<std::uint8_t>(s & 0xFF);
+            }
+        }
+    draw_unpacked(*ctx, static_cast<int>(std::lround(rp.window_gl[0])), static_cast<int>(std::lround(rp.window_gl[1])),
+                  width, height, f, img);
+}
+
+GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    ctx->fragment_ops.pixel.zoom_x = xfactor;
+    ctx->fragment_ops.pixel.zoom_y = yfactor;
+}
+
+GLAPI void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param) { pixel_transfer(pname, param); }
+GLAPI void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) { pixel_transfer(pname, static_cast<float>(param)); }
+
+GLAPI void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat* values) { pixel_map(map, mapsize, values); }
+GLAPI void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint* values) {
+    if (!values || mapsize < 1 || mapsize > kMaxPixelMapTable) return pixel_map(map, mapsize, nullptr);
+    const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
+    std::vector<float> v(static_cast<std::size_t>(mapsize));
+    for (GLsizei i = 0; i < mapsize; ++i)
+        v[static_cast<std::size_t>(i)] = index ? static_cast<float>(values[i]) : static_cast<float>(values[i] / 4294967295.0);
+    pixel_map(map, mapsize, v.data());
+}
+GLAPI void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort* values) {
+    if (!values || mapsize < 1 || mapsize > kMaxPixelMapTable) return pixel_map(map, mapsize, nullptr);
+    const bool index = map == GL_PIXEL_MAP_I_TO_I || map == GL_PIXEL_MAP_S_TO_S;
+    std::vector<float> v(static_cast<std::size_t>(mapsize));
+    for (GLsizei i = 0; i < mapsize; ++i)
+        v[static_cast<std::size_t>(i)] = index ? static_cast<float>(values[i]) : static_cast<float>(values[i] / 65535.0);
+    pixel_map(map, mapsize, v.data());
+}
+
+GLAPI void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat* values) {
+    get_pixel_map(map, values, [](float v, bool) { return v; });
+}
+GLAPI void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint* values) {
+    get_pixel_map(map, values, [](float v, bool index) {
+        return index ? static_cast<GLuint>(v) : static_cast<GLuint>(std::llround(static_cast<double>(v) * 4294967295.0));
+    });
+}
+GLAPI void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort* values) {
+    get_pixel_map(map, values, [](float v, bool index) {
+        return index ? static_cast<GLushort>(v) : static_cast<GLushort>(std::lround(static_cast<double>(v) * 65535.0));
+    });
+}
+
+}  // extern "C"

@@ -1,0 +1,94 @@
+#include "framebuffer/pixel_rect.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "fragment/tests.hpp"
+
+namespace fixpipe {
+
+namespace {
+
+// The window pixels [lo, hi) covered by the rectangle along one axis and, for each, its source
+// index: index(p) = floor((p + 0.5 - origin) / zoom).
+struct AxisMap {
+    int lo = 0, hi = 0;
+    float origin = 0, zoom = 1;
+    int count = 0;
+    int index(int p) const {
+        const float f = (static_cast<float>(p) + 0.5f - origin) / zoom;
+        return static_cast<int>(std::floor(f));
+    }
+};
+
+AxisMap axis(int origin, float zoom, int count) {
+    AxisMap a;
+    a.origin = static_cast<float>(origin);
+    a.zoom = zoom;
+    a.count = count;
+    const float e0 = a.origin, e1 = a.origin + zoom * static_cast<float>(count);
+    const float lo = std::min(e0, e1), hi = std::max(e0, e1);
+    // Pixel p is inside when lo <= p + 0.5 < hi.
+    a.lo = static_cast<int>(std::ceil(lo - 0.5f));
+    a.hi = static_cast<int>(std::ceil(hi - 0.5f));
+    return a;
+}
+
+}  // namespace
+
+void draw_pixel_rectangle(const PixelRectTarget& t, int x, int y, float zoom_x, float zoom_y, const PixelRectImage& img) {
+    if (img.width <= 0 || img.height <= 0 || zoom_x == 0.0f || zoom_y == 0.0f) return;
+    const AxisMap ax = axis(x, zoom_x, img.width), ay = axis(y, zoom_y, img.height);
+    const int H = t.framebuffer_height;
+    const int x0 = std::max(ax.lo, t.clip.x0), x1 = std::min(ax.hi, t.clip.x1);
+    if (x0 >= x1) return;
+    const raster::AttributePlane z_plane{0.0f, 0.0f, t.z}, w_plane{0.0f, 0.0f, 1.0f};
+    FragmentSpan span;
+    span.w_plane = w_plane;
+    for (int yw = ay.lo; yw < ay.hi; ++yw) {
+        const int row = H - 1 - yw;
+        if (row < t.clip.y0 || row >= t.clip.y1) continue;
+        const int j = ay.index(yw);
+        if (j < 0 || j >= img.height) continue;
+        for (int xs = x0; xs < x1; xs += FragmentSpan::kMaxLength) {
+            const int n = std::min(FragmentSpan::kMaxLength, x1 - xs);
+            span.begin(xs, row, n);
+            interpolate_span(span, z_plane, w_plane, *t.varyings, nullptr, t.constant);
+            for (int k = 0; k < n; ++k) {
+                const int i = ax.index(xs + k);
+                if (i < 0 || i >= img.width) {
+                    span.mask &= ~(std::uint64_t{1} << k);
+                    continue;
+                }
+                const std::size_t src = static_cast<std::size_t>(j) * img.width + i;
+                if (img.coverage && !img.coverage[src]) span.mask &= ~(std::uint64_t{1} << k);
+                if (img.rgba)
+                    for (int c = 0; c < 4; ++c) span.varying[kVaryingColor + c][k] = img.rgba[src * 4 + c];
+                if (img.depth) span.z[k] = img.depth[src];
+            }
+            if (span.mask) process_fragments(*t.fragment, span);
+        }
+    }
+}
+
+void draw_stencil_rectangle(DepthBuffer& db, const raster::PixelRect& clip, int framebuffer_height, int x, int y,
+                            float zoom_x, float zoom_y, int width, int height, const std::uint8_t* values,
+                            std::uint8_t write_mask) {
+    if (db.stencil_bits() == 0 || width <= 0 || height <= 0 || zoom_x == 0.0f || zoom_y == 0.0f) return;
+    const AxisMap ax = axis(x, zoom_x, width), ay = axis(y, zoom_y, height);
+    for (int yw = ay.lo; yw < ay.hi; ++yw) {
+        const int row = framebuffer_height - 1 - yw;
+        if (row < clip.y0 || row >= clip.y1) continue;
+        const int j = ay.index(yw);
+        if (j < 0 || j >= height) continue;
+        for (int xw = std::max(ax.lo, clip.x0); xw < std::min(ax.hi, clip.x1); ++xw) {
+            const int i = ax.index(xw);
+            if (i < 0 || i >= width) continue;
+            const std::uint8_t s = stencil_get(db, xw, row);
+            const std::uint8_t v = values[static_cast<std::size_t>(j) * width + i];
+            stencil_set(db, xw, row, static_cast<std::uint8_t>((s & ~write_mask) | (v & write_mask)));
+        }
+    }
+}
+
+}  // namespace fixpipe

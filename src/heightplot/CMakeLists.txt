@@ -1,0 +1,71 @@
+# heightplot: the book's chapter 2 height plot, a client of the public GL/GLU/OSMesa C API only.
+#
+#   heightplot_core   GL-free parts (dataset, sampling, camera maths, options, PNG output)
+#   heightplot        + drawing and the off-screen context, linked to libfixpipe (installed)
+#   heightplot-mesa   the same sources linked to Mesa's libOSMesa and libGLU instead, for
+#                     comparisons; built when CMake finds libOSMesa, never installed
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(heightplot_core STATIC dataset.cpp sampler.cpp camera.cpp options.cpp png_writer.cpp)
+target_include_directories(heightplot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(heightplot_core PRIVATE fixpipe_stb CLI11::CLI11)
+
+set(HEIGHTPLOT_GL_SOURCES main.cpp draw.cpp offscreen.cpp)
+
+# Both programs land in build/bin, so that tools/dev and the tests find them at a fixed place.
+add_executable(heightplot ${HEIGHTPLOT_GL_SOURCES})
+target_link_libraries(heightplot PRIVATE heightplot_core fixpipe)
+set_target_properties(heightplot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin
+                                            INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+if(OSMESA_FOUND)
+  pkg_check_modules(MESA_GLU IMPORTED_TARGET glu)
+  if(MESA_GLU_FOUND)
+    add_executable(heightplot-mesa ${HEIGHTPLOT_GL_SOURCES})
+    target_link_libraries(heightplot-mesa PRIVATE heightplot_core PkgConfig::OSMESA PkgConfig::MESA_GLU)
+    set_target_properties(heightplot-mesa PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  else()
+    message(STATUS "Mesa's GLU (pkg-config glu) not found: heightplot-mesa is not built")
+  endif()
+endif()
+
+# Tests: a PNG probe used by the CLI tests (size and the pixels of the Figure 2.1 picture), and
+# unit tests of the GL-free parts.
+if(FIXPIPE_BUILD_TESTS)
+  add_executable(heightplot-png-probe tests/png_probe.cpp)
+  target_link_libraries(heightplot-png-probe PRIVATE fixpipe_stb)
+  find_package(doctest REQUIRED)
+  add_executable(heightplot-unit-tests tests/heightplot_unit.cpp)
+  target_link_libraries(heightplot-unit-tests PRIVATE heightplot_core fixpipe_stb doctest::doctest)
+endif()
+
+# The CLI tests (label "cli"), run against both builds of the program, and the unit tests. The top level calls
+# enable_testing() only after add_subdirectory(src), and add_test() in a directory where testing is not
+# yet enabled is silently dropped; so, unless testing is already on here, the tests are registered at
+# the end of the top-level CMakeLists.txt (cmake_language DEFER), where it is.
+function(heightplot_add_cli_tests source_dir binary_dir)
+  add_test(NAME heightplot.unit COMMAND heightplot-unit-tests)
+  set_tests_properties(heightplot.unit PROPERTIES LABELS "heightplot;unit")
+  foreach(program heightplot heightplot-mesa)
+    if(TARGET ${program})
+      add_test(NAME ${program}.cli
+               COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${program}>
+                       -DPROBE=$<TARGET_FILE:heightplot-png-probe>
+                       -DWORK=${binary_dir}/cli-test-${program}
+                       -P ${source_dir}/tests/cli_test.cmake)
+      set_tests_properties(${program}.cli PROPERTIES LABELS cli)
+    endif()
+  endforeach()
+  if(TARGET heightplot-mesa)
+    set_tests_properties(heightplot-mesa.cli PROPERTIES
+                         ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;GALLIUM_OVERRIDE_CPU_CAPS=sse4.1")
+  endif()
+endfunction()
+
+if(FIXPIPE_BUILD_TESTS)
+  if(CMAKE_TESTING_ENABLED)
+    heightplot_add_cli_tests(${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  else()
+    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY [[${PROJECT_SOURCE_DIR}]] CALL heightplot_add_cli_tests [[${CMAKE_CURRENT_SOURCE_DIR}]] [[${CMAKE_CURRENT_BINARY_DIR}]])")
+  endif()
+endif()

@@ -1,0 +1,20 @@
+# The GLUT programs of tests/glut/programs, each compared fixpipe vs Mesa (glut_program() in
+# CMakeLists.txt). A program that needs a GL entry point libfixpipe does not have yet is kept,
+# excluded from the default build, and its test DISABLED with the reason.
+glut_program(listing27_heightplot)
+glut_program(single_buffer_2d)
+glut_program(default_reshape ARGS -geometry 160x120 -display :0 -sync)
+glut_program(wire_shapes)
+glut_program(solid_shapes_lit)
+glut_program(teapot_specular)
+glut_program(fog_spheres)
+glut_program(blend_quads)
+glut_program(stencil_window)
+glut_program(glu_quadrics)
+glut_program(spinning_cube FRAMES 6)
+glut_program(stroke_text)
+glut_program(clip_plane)
+glut_program(hidden_line)
+glut_program(menu_solids)
+glut_program(texture_checker DISABLED "libfixpipe has no glTexImage2D/glTexParameteri/glTexEnvf yet (texturing helper)")
+glut_program(bitmap_text DISABLED "libfixpipe has no glRasterPos/glBitmap yet")

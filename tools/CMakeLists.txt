@@ -1,0 +1,3 @@
+# Developer tools. tools/compare: the Mesa cross-check (fixpipe-compare, the scene runners, the
+# framebuffer capture library).
+add_subdirectory(compare)
