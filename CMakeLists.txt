@@ -37,10 +37,13 @@ if(OSMESA_FOUND)
   message(STATUS "Mesa libOSMesa found: building the *-mesa comparison programs")
 endif()
 
+if(FIXPIPE_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(src)
 
 if(FIXPIPE_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -21,6 +21,10 @@ target_include_directories(fixpipe PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR
                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(fixpipe PRIVATE Threads::Threads m)
 set_target_properties(fixpipe PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Export exactly the GL, GLU and OSMesa entry points: -fvisibility=hidden does not reach the
+# template instantiations libstdc++ declares with default visibility (shared_ptr internals).
+target_link_options(fixpipe PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fixpipe.map")
+set_target_properties(fixpipe PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixpipe.map)
 add_library(fixpipe::fixpipe ALIAS fixpipe)
 
 # The same objects as a static archive, for unit tests that reach into the stages.

@@ -5,10 +5,11 @@
  * with the SGI / Mesa glu.h, so a program written against Mesa's libGLU compiles unchanged against
  * fixpipe. The text is fixpipe's own.
  *
- * Implemented by libfixpipe today: gluLookAt, gluPerspective, gluOrtho2D, gluPickMatrix, gluProject,
- * gluUnProject, gluErrorString, gluGetString. Everything else below (quadrics, mipmaps, image
- * scaling, tessellation, NURBS) is declared for source compatibility and arrives in later issues;
- * calling it now fails at link time.
+ * Implemented by libfixpipe: gluLookAt, gluPerspective, gluOrtho2D, gluPickMatrix, gluProject,
+ * gluUnProject, gluErrorString, gluGetString, the quadrics (gluNewQuadric ... gluPartialDisk) and
+ * mipmapping (gluScaleImage, gluBuild1DMipmaps, gluBuild2DMipmaps). The rest (gluUnProject4,
+ * gluCheckExtension, tessellation, NURBS) is declared for source compatibility only; calling it
+ * fails at link time.
  */
 #ifndef FIXPIPE_GL_GLU_H
 #define FIXPIPE_GL_GLU_H
@@ -252,7 +253,7 @@ GLAPI GLint GLAPIENTRY gluUnProject(GLdouble winX, GLdouble winY, GLdouble winZ,
 GLAPI const GLubyte *GLAPIENTRY gluErrorString(GLenum error);
 GLAPI const GLubyte *GLAPIENTRY gluGetString(GLenum name);
 
-/* ---- Declared for later issues (not yet in libfixpipe) --------------------------------------------- */
+/* ---- Declared for source compatibility (see the note at the top for what libfixpipe implements) ---- */
 GLAPI GLint GLAPIENTRY gluUnProject4(GLdouble winX, GLdouble winY, GLdouble winZ, GLdouble clipW,
                                      const GLdouble *model, const GLdouble *proj, const GLint *view,
                                      GLdouble nearVal, GLdouble farVal, GLdouble *objX, GLdouble *objY,

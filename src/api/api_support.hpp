@@ -25,6 +25,19 @@ inline Context* context_outside_begin_end() {
 
 inline void error(Context* ctx, GLenum e) { ctx->record_error(e); }
 
+// Display-list compilation (GL 1.5 section 5.4), placed first in every command that lists compile:
+// while glNewList is open, the call is recorded with its arguments (copied now: pass copies of
+// any arrays the arguments point to); in GL_COMPILE mode the command then returns without
+// executing. Commands replayed by glCallList are not recorded again.
+#define FIXPIPE_COMPILE_INTO_LIST(...)                                                                      \
+    do {                                                                                                    \
+        ::fixpipe::Context* list_ctx_ = ::fixpipe::current_context();                                       \
+        if (list_ctx_ && list_ctx_->lists.building && list_ctx_->lists.replay_depth == 0) {                  \
+            list_ctx_->lists.building->commands.emplace_back([=] { __VA_ARGS__; });                         \
+            if (!list_ctx_->lists.execute) return;                                                          \
+        }                                                                                                   \
+    } while (0)
+
 // Send the vertices collected by immediate mode down the pipeline (api/draw_dispatch.cpp).
 void flush_immediate(Context& ctx, bool final_flush);
 

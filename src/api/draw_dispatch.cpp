@@ -73,6 +73,22 @@ PrimitiveState primitive_state(Context& ctx) {
     return s;
 }
 
+// Varying slots that hold the same value at every vertex of the batch because their attribute was
+// never given inside glBegin/glEnd and no per-vertex computation changes it: unlit colours,
+// texture coordinates without texgen. Mesa treats such attributes as constants, which come out
+// exactly instead of through the perspective interpolation.
+std::uint32_t constant_slots(const Context& ctx) {
+    const std::uint32_t per_vertex = ctx.immediate.per_vertex_slots;
+    std::uint32_t c = 0;
+    if (!ctx.lighting_enabled) c |= 0xFFu << kVaryingColor;  // primary and secondary colour
+    for (int u = 0; u < limits::kTextureUnits; ++u) {
+        const auto& gen = ctx.texture.unit[u].gen;
+        if (!gen[0].enabled && !gen[1].enabled && !gen[2].enabled && !gen[3].enabled)
+            c |= 0xFu << (kVaryingTexcoord + 4 * u);
+    }
+    return c & ~per_vertex;
+}
+
 // How many vertices of an unfinished primitive must start the next batch when a full batch is
 // flushed in the middle of glBegin/glEnd, and which ones.
 void carry_over(PrimitiveMode mode, VertexBatch& batch, VertexBatch& next, std::size_t& flush_count) {
@@ -120,6 +136,7 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     run_vertex_stage(vs, batch, processed);
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
+    ps.constant_slots = constant_slots(ctx);
     assemble_and_draw(ps, mode, processed);
 }
 

@@ -75,6 +75,16 @@ void make_primitive_ops(const Context& ctx, PrimitiveOpsConfig& ops) {
     ops.line_stipple.factor = st.stipple.line_factor;
     ops.line_stipple.pattern = st.stipple.line_pattern;
     ops.polygon_stipple = st.stipple.polygon_enabled;
+    ops.point_smooth = ctx.raster.point_smooth;
+    const PointParamState& pp = st.point;
+    ops.point_size.attenuated = pp.attenuation[0] != 1.0f || pp.attenuation[1] != 0.0f || pp.attenuation[2] != 0.0f;
+    ops.point_size.size = ctx.raster.point_size;
+    ops.point_size.min = pp.size_min;
+    ops.point_size.max = pp.size_max;
+    ops.point_size.a = pp.attenuation[0];
+    ops.point_size.b = pp.attenuation[1];
+    ops.point_size.c = pp.attenuation[2];
+    ops.line_smooth = ctx.raster.line_smooth;
     ops.stipple_pattern = &st.stipple.polygon_pattern;
 }
 

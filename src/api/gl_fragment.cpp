@@ -314,6 +314,48 @@ GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
     }
 }
 
+// Point parameters (GL 1.4). (A static helper inside the extern "C" block has internal linkage.)
+static void point_parameter(GLenum pname, const float* v, bool vector) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    PointParamState& p = ctx->fragment_ops.point;
+    switch (pname) {
+        case GL_POINT_SIZE_MIN:
+            if (v[0] < 0.0f) return error(ctx, GL_INVALID_VALUE);
+            p.size_min = v[0];
+            return;
+        case GL_POINT_SIZE_MAX:
+            if (v[0] < 0.0f) return error(ctx, GL_INVALID_VALUE);
+            p.size_max = v[0];
+            return;
+        case GL_POINT_FADE_THRESHOLD_SIZE:
+            if (v[0] < 0.0f) return error(ctx, GL_INVALID_VALUE);
+            p.fade_threshold = v[0];
+            return;
+        case GL_POINT_DISTANCE_ATTENUATION:
+            if (!vector) return error(ctx, GL_INVALID_ENUM);
+            for (int i = 0; i < 3; ++i) p.attenuation[i] = v[i];
+            return;
+        default: return error(ctx, GL_INVALID_ENUM);
+    }
+}
+
+GLAPI void APIENTRY glPointParameterf(GLenum pname, GLfloat param) { point_parameter(pname, &param, false); }
+GLAPI void APIENTRY glPointParameterfv(GLenum pname, const GLfloat* params) {
+    if (params) point_parameter(pname, params, true);
+}
+GLAPI void APIENTRY glPointParameteri(GLenum pname, GLint param) {
+    const float v = static_cast<float>(param);
+    point_parameter(pname, &v, false);
+}
+GLAPI void APIENTRY glPointParameteriv(GLenum pname, const GLint* params) {
+    if (!params) return;
+    const int n = pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1;
+    float v[3] = {0, 0, 0};
+    for (int i = 0; i < n; ++i) v[i] = static_cast<float>(params[i]);
+    point_parameter(pname, v, true);
+}
+
 GLAPI void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;

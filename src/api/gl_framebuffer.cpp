@@ -47,6 +47,7 @@ bool decode_pixel_type(GLenum type, PixelType& out) {
 extern "C" {
 
 GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
+    FIXPIPE_COMPILE_INTO_LIST(glClear(mask));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;

@@ -87,6 +87,12 @@ bool query_client_arrays(Context& c, GLenum pname, StateValue& out) {
         case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: return array(tex, 4);
         case GL_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.array_buffer}); return true;
         case GL_ELEMENT_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.element_array_buffer}); return true;
+        case GL_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.server.size())}); return true;
+        case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.client.size())}); return true;
+        // Display lists (table 6.31).
+        case GL_LIST_BASE: out.set_ints({c.lists.base}); return true;
+        case GL_LIST_INDEX: out.set_ints({c.lists.building ? c.lists.building_name : 0}); return true;
+        case GL_LIST_MODE: out.set_ints({c.lists.building ? (c.lists.execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE) : 0}); return true;
         default: return false;
     }
 }
@@ -181,6 +187,10 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_POLYGON_OFFSET_UNITS: out.set_floats({c.fragment_ops.offset.units}); return true;
         case GL_LINE_STIPPLE_PATTERN: out.set_ints({c.fragment_ops.stipple.line_pattern}); return true;
         case GL_LINE_STIPPLE_REPEAT: out.set_ints({c.fragment_ops.stipple.line_factor}); return true;
+        case GL_POINT_SIZE_MIN: out.set_floats({c.fragment_ops.point.size_min}); return true;
+        case GL_POINT_SIZE_MAX: out.set_floats({c.fragment_ops.point.size_max}); return true;
+        case GL_POINT_FADE_THRESHOLD_SIZE: out.set_floats({c.fragment_ops.point.fade_threshold}); return true;
+        case GL_POINT_DISTANCE_ATTENUATION: { const float* a = c.fragment_ops.point.attenuation; out.set_floats({a[0], a[1], a[2]}); return true; }
         // Raster position and pixel transfer (issue 6, api/gl_pixels.cpp)
         case GL_CURRENT_RASTER_POSITION: { const float* p = c.fragment_ops.raster_pos.window_gl; out.set_floats({p[0], p[1], p[2], p[3]}); return true; }
         case GL_CURRENT_RASTER_POSITION_VALID: out.set_bool(c.fragment_ops.raster_pos.valid); return true;

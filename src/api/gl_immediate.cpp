@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "api/api_support.hpp"
+#include "vertex/pipeline_vertex.hpp"
 
 using namespace fixpipe;
 using fixpipe::api::context;
@@ -31,6 +32,7 @@ template <class T>
 float value(T v) { return static_cast<float>(v); }
 
 void emit_vertex(float x, float y, float z, float w) {
+    FIXPIPE_COMPILE_INTO_LIST(emit_vertex(x, y, z, w));
     Context* ctx = context();
     if (!ctx) return;
     ImmediateState& im = ctx->immediate;
@@ -43,18 +45,25 @@ void emit_vertex(float x, float y, float z, float w) {
 }
 
 void set_color(float r, float g, float b, float a) {
+    FIXPIPE_COMPILE_INTO_LIST(set_color(r, g, b, a));
     if (Context* ctx = context()) {
         ctx->current.color = {r, g, b, a};
+        if (ctx->immediate.inside_begin_end) ctx->immediate.per_vertex_slots |= 0xFu << kVaryingColor;
         if (ctx->color_material_enabled) fixpipe::api::track_color_material(*ctx);  // gl_lighting.cpp
     }
 }
 
 void set_normal(float x, float y, float z) {
+    FIXPIPE_COMPILE_INTO_LIST(set_normal(x, y, z));
     if (Context* ctx = context()) ctx->current.normal = {x, y, z};
 }
 
 void set_texcoord(float s, float t, float r, float q) {
-    if (Context* ctx = context()) ctx->current.texcoord[0] = {s, t, r, q};
+    FIXPIPE_COMPILE_INTO_LIST(set_texcoord(s, t, r, q));
+    if (Context* ctx = context()) {
+        ctx->current.texcoord[0] = {s, t, r, q};
+        if (ctx->immediate.inside_begin_end) ctx->immediate.per_vertex_slots |= 0xFu << kVaryingTexcoord;
+    }
 }
 
 }  // namespace
@@ -62,6 +71,7 @@ void set_texcoord(float s, float t, float r, float q) {
 extern "C" {
 
 GLAPI void GLAPIENTRY glBegin(GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glBegin(mode));
     Context* ctx = context();
     if (!ctx) return;
     if (ctx->immediate.inside_begin_end) return error(ctx, GL_INVALID_OPERATION);
@@ -71,18 +81,22 @@ GLAPI void GLAPIENTRY glBegin(GLenum mode) {
     ctx->immediate.batch.clear();
     ctx->immediate.loop_continued = false;
     ctx->immediate.indexed = false;
+    ctx->immediate.per_vertex_slots = 0;
     ctx->lighting.begin_primitive();  // no per-vertex materials yet (gl_lighting.cpp)
 }
 
 GLAPI void GLAPIENTRY glEnd(void) {
+    FIXPIPE_COMPILE_INTO_LIST(glEnd());
     Context* ctx = context();
     if (!ctx) return;
     if (!ctx->immediate.inside_begin_end) return error(ctx, GL_INVALID_OPERATION);
     fixpipe::api::flush_immediate(*ctx, true);
     ctx->immediate.inside_begin_end = false;
+    ctx->lighting.begin_primitive();  // per-vertex materials end with the primitive (gl_lighting.cpp)
 }
 
 GLAPI void GLAPIENTRY glEdgeFlag(GLboolean flag) {
+    FIXPIPE_COMPILE_INTO_LIST(glEdgeFlag(flag));
     if (Context* ctx = context()) ctx->current.edge_flag = flag != GL_FALSE;
 }
 GLAPI void GLAPIENTRY glEdgeFlagv(const GLboolean* flag) { if (flag) glEdgeFlag(*flag); }
@@ -153,11 +167,14 @@ FIXPIPE_TEXCOORD(d, GLdouble)
 // glMultiTexCoord{1,2,3,4}{s,i,f,d}[v] (and the ARB names): unit `target`'s current coordinates;
 // an enum that names no unit is GL_INVALID_ENUM.
 static void set_multi_texcoord(GLenum target, float s, float t, float r, float q) {
+    FIXPIPE_COMPILE_INTO_LIST(set_multi_texcoord(target, s, t, r, q));
     Context* ctx = context();
     if (!ctx) return;
     if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + static_cast<GLenum>(limits::kTextureUnits))
         return error(ctx, GL_INVALID_ENUM);
     ctx->current.texcoord[target - GL_TEXTURE0] = {s, t, r, q};
+    if (ctx->immediate.inside_begin_end)
+        ctx->immediate.per_vertex_slots |= 0xFu << (kVaryingTexcoord + 4 * static_cast<int>(target - GL_TEXTURE0));
 }
 #define FIXPIPE_MULTITEXCOORD(suffix, T, ARB)                                                                 \
     GLAPI void GLAPIENTRY glMultiTexCoord1##suffix##ARB(GLenum u, T s) { set_multi_texcoord(u, value(s), 0.0f, 0.0f, 1.0f); } \

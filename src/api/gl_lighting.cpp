@@ -1,6 +1,7 @@
 // Lighting entry points (GL 1.5 section 2.14): glLight, glLightModel, glMaterial, glColorMaterial
 // and their queries. Each validates its arguments (errors as Mesa reports them), records typed
 // state (state/lighting_state.hpp), and does nothing else; the shading is vertex/lighting.cpp.
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -240,34 +241,44 @@ void set_light_model(GLenum pname, const float* p) {
 
 int light_model_count(GLenum pname) { return pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1; }
 
+// Every setting command below is also compiled into display lists (FIXPIPE_COMPILE_INTO_LIST,
+// with a copy of the parameter array); the queries are not (GL 1.5 section 5.4).
+template <class T>
+std::array<T, 4> copy_params(const T* params, int n) {
+    std::array<T, 4> p{};
+    for (int i = 0; i < (n > 0 ? n : 1); ++i) p[i] = params[i];
+    return p;
+}
+
 }  // namespace
 
 extern "C" {
 
 GLAPI void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat* params) {
     if (!params) return;
-    float p[4] = {0, 0, 0, 0};
-    for (int i = 0; i < light_param_count(pname); ++i) p[i] = params[i];
-    if (light_param_count(pname) == 0) p[0] = params[0];
-    set_light(light, pname, p);
+    const std::array<GLfloat, 4> p = copy_params(params, light_param_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glLightfv(light, pname, p.data()));
+    set_light(light, pname, p.data());
 }
 
 GLAPI void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint* params) {
     if (!params) return;
+    const std::array<GLint, 4> ip = copy_params(params, light_param_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glLightiv(light, pname, ip.data()));
     float p[4] = {0, 0, 0, 0};
-    const int n = light_param_count(pname);
-    for (int i = 0; i < (n ? n : 1); ++i)
-        p[i] = (pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR) ? int_to_float_color(params[i])
-                                                                                     : static_cast<float>(params[i]);
+    const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR;
+    for (int i = 0; i < 4; ++i) p[i] = color ? int_to_float_color(ip[i]) : static_cast<float>(ip[i]);
     set_light(light, pname, p);
 }
 
 GLAPI void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param) {
+    FIXPIPE_COMPILE_INTO_LIST(glLightf(light, pname, param));
     const float p[4] = {param, 0, 0, 0};
     set_light(light, pname, p);
 }
 
 GLAPI void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param) {
+    FIXPIPE_COMPILE_INTO_LIST(glLighti(light, pname, param));
     const float p[4] = {static_cast<float>(param), 0, 0, 0};
     set_light(light, pname, p);
 }
@@ -288,24 +299,29 @@ GLAPI void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* params) {
 }
 
 GLAPI void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat* params) {
-    if (params) set_material(face, pname, params);
+    if (!params) return;
+    const std::array<GLfloat, 4> p = copy_params(params, material_param_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glMaterialfv(face, pname, p.data()));
+    set_material(face, pname, p.data());
 }
 
 GLAPI void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
     if (!params) return;
+    const std::array<GLint, 4> ip = copy_params(params, material_param_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glMaterialiv(face, pname, ip.data()));
     float p[4] = {0, 0, 0, 0};
-    const int n = material_param_count(pname);
-    for (int i = 0; i < (n ? n : 1); ++i)
-        p[i] = is_color_param(pname) ? int_to_float_color(params[i]) : static_cast<float>(params[i]);
+    for (int i = 0; i < 4; ++i) p[i] = is_color_param(pname) ? int_to_float_color(ip[i]) : static_cast<float>(ip[i]);
     set_material(face, pname, p);
 }
 
 GLAPI void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param) {
+    FIXPIPE_COMPILE_INTO_LIST(glMaterialf(face, pname, param));
     const float p[4] = {param, 0, 0, 0};
     set_material(face, pname, p);
 }
 
 GLAPI void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param) {
+    FIXPIPE_COMPILE_INTO_LIST(glMateriali(face, pname, param));
     const float p[4] = {static_cast<float>(param), 0, 0, 0};
     set_material(face, pname, p);
 }
@@ -327,30 +343,35 @@ GLAPI void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* params) 
 
 GLAPI void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
     if (!params) return;
-    float p[4] = {params[0], 0, 0, 0};
-    for (int i = 1; i < light_model_count(pname); ++i) p[i] = params[i];
-    set_light_model(pname, p);
+    const std::array<GLfloat, 4> p = copy_params(params, light_model_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glLightModelfv(pname, p.data()));
+    set_light_model(pname, p.data());
 }
 
 GLAPI void GLAPIENTRY glLightModeliv(GLenum pname, const GLint* params) {
     if (!params) return;
+    const std::array<GLint, 4> ip = copy_params(params, light_model_count(pname));
+    FIXPIPE_COMPILE_INTO_LIST(glLightModeliv(pname, ip.data()));
     float p[4] = {0, 0, 0, 0};
-    for (int i = 0; i < light_model_count(pname); ++i)
-        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? int_to_float_color(params[i]) : static_cast<float>(params[i]);
+    for (int i = 0; i < 4; ++i)
+        p[i] = pname == GL_LIGHT_MODEL_AMBIENT ? int_to_float_color(ip[i]) : static_cast<float>(ip[i]);
     set_light_model(pname, p);
 }
 
 GLAPI void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
+    FIXPIPE_COMPILE_INTO_LIST(glLightModelf(pname, param));
     const float p[4] = {param, 0, 0, 0};
     set_light_model(pname, p);
 }
 
 GLAPI void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
+    FIXPIPE_COMPILE_INTO_LIST(glLightModeli(pname, param));
     const float p[4] = {static_cast<float>(param), 0, 0, 0};
     set_light_model(pname, p);
 }
 
 GLAPI void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glColorMaterial(face, mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     MaterialFaces faces;

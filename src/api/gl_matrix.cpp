@@ -18,10 +18,12 @@ Matrix from_array(const T* m) {
 }
 
 void load(const Matrix& m) {
+    FIXPIPE_COMPILE_INTO_LIST(load(m));
     if (Context* ctx = context_outside_begin_end()) ctx->current_matrix_stack().top() = m;
 }
 
 void mult(const Matrix& m) {
+    FIXPIPE_COMPILE_INTO_LIST(mult(m));
     if (Context* ctx = context_outside_begin_end()) {
         Matrix& top = ctx->current_matrix_stack().top();
         top = multiply(top, m);
@@ -29,14 +31,17 @@ void mult(const Matrix& m) {
 }
 
 void do_translate(float x, float y, float z) {
+    FIXPIPE_COMPILE_INTO_LIST(do_translate(x, y, z));
     if (Context* ctx = context_outside_begin_end()) translate(ctx->current_matrix_stack().top(), x, y, z);
 }
 
 void do_scale(float x, float y, float z) {
+    FIXPIPE_COMPILE_INTO_LIST(do_scale(x, y, z));
     if (Context* ctx = context_outside_begin_end()) scale(ctx->current_matrix_stack().top(), x, y, z);
 }
 
 void do_rotate(float angle, float x, float y, float z) {
+    FIXPIPE_COMPILE_INTO_LIST(do_rotate(angle, x, y, z));
     if (Context* ctx = context_outside_begin_end()) {
         Matrix& top = ctx->current_matrix_stack().top();
         top = multiply(top, rotation(angle, x, y, z));
@@ -44,6 +49,7 @@ void do_rotate(float angle, float x, float y, float z) {
 }
 
 void do_frustum(double l, double r, double b, double t, double n, double f) {
+    FIXPIPE_COMPILE_INTO_LIST(do_frustum(l, r, b, t, n, f));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (n <= 0.0 || f <= 0.0 || l == r || b == t || n == f) return error(ctx, GL_INVALID_VALUE);
@@ -53,6 +59,7 @@ void do_frustum(double l, double r, double b, double t, double n, double f) {
 }
 
 void do_ortho(double l, double r, double b, double t, double n, double f) {
+    FIXPIPE_COMPILE_INTO_LIST(do_ortho(l, r, b, t, n, f));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (l == r || b == t || n == f) return error(ctx, GL_INVALID_VALUE);
@@ -66,6 +73,7 @@ void do_ortho(double l, double r, double b, double t, double n, double f) {
 extern "C" {
 
 GLAPI void GLAPIENTRY glMatrixMode(GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glMatrixMode(mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     switch (mode) {
@@ -77,11 +85,13 @@ GLAPI void GLAPIENTRY glMatrixMode(GLenum mode) {
 }
 
 GLAPI void GLAPIENTRY glPushMatrix(void) {
+    FIXPIPE_COMPILE_INTO_LIST(glPushMatrix());
     Context* ctx = context_outside_begin_end();
     if (ctx && !ctx->current_matrix_stack().push()) error(ctx, GL_STACK_OVERFLOW);
 }
 
 GLAPI void GLAPIENTRY glPopMatrix(void) {
+    FIXPIPE_COMPILE_INTO_LIST(glPopMatrix());
     Context* ctx = context_outside_begin_end();
     if (ctx && !ctx->current_matrix_stack().pop()) error(ctx, GL_STACK_UNDERFLOW);
 }

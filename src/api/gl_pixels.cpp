@@ -56,8 +56,10 @@ void set_raster_pos(float x, float y, float z, float w) {
     for (int c = 0; c < 4; ++c) rp.color[c] = pv.varying[kVaryingColor + c];
     for (int u = 0; u < limits::kTextureUnits; ++u)
         for (int c = 0; c < 4; ++c) rp.texcoord[u][c] = pv.varying[kVaryingTexcoord + 4 * u + c];
-    rp.distance = ctx->fragment_ops.fog.source == FogSource::FogCoordinate ? ctx->fragment_ops.current_fog_coord
-                                                                          : std::fabs(pv.eye[2]);
+    // The raster distance is the Euclidean eye-space distance (as Mesa reports it).
+    rp.distance = ctx->fragment_ops.fog.source == FogSource::FogCoordinate
+                      ? ctx->fragment_ops.current_fog_coord
+                      : std::sqrt(pv.eye[0] * pv.eye[0] + pv.eye[1] * pv.eye[1] + pv.eye[2] * pv.eye[2]);
 }
 
 void set_window_pos(float x, float y, float z) {
@@ -143,7 +145,8 @@ void read_component(const std::uint8_t* p, GLenum type, bool swap, double& norma
     const int n = type_size(type);
     for (int i = 0; i < n; ++i) b[i] = swap ? p[n - 1 - i] : p[i];
     switch (type) {
-        case GL_UNSIGNED_BYTE: integer = b[0]; normalized = b[0] / 255.0; return;
+        // Unsigned bytes convert as Mesa's 8-bit path does: x * (float)(1/255), rounded in float.
+        case GL_UNSIGNED_BYTE: integer = b[0]; normalized = static_cast<double>(b[0] * static_cast<float>(1.0 / 255.0)); return;
         case GL_BYTE: { const auto v = static_cast<std::int8_t>(b[0]); integer = v; normalized = (2.0 * v + 1.0) / 255.0; return; }
         case GL_UNSIGNED_SHORT: { std::uint16_t v; std::memcpy(&v, b, 2); integer = v; normalized = v / 65535.0; return; }
         case GL_SHORT: { std::int16_t v; std::memcpy(&v, b, 2); integer = v; normalized = (2.0 * v + 1.0) / 65535.0; return; }

@@ -45,7 +45,12 @@ bool* capability(Context& ctx, GLenum cap) {
         case GL_CLIP_PLANE0: case GL_CLIP_PLANE0 + 1: case GL_CLIP_PLANE0 + 2: case GL_CLIP_PLANE0 + 3:
         case GL_CLIP_PLANE0 + 4: case GL_CLIP_PLANE0 + 5: case GL_CLIP_PLANE0 + 6: case GL_CLIP_PLANE0 + 7:
             return &ctx.fragment_ops.clip.enabled[cap - GL_CLIP_PLANE0];
-        default: return texture_capability(ctx, cap);  // per-unit texturing enables (api/gl_texture.cpp)
+        case GL_AUTO_NORMAL: return &ctx.eval.auto_normal;
+        default:
+            // Evaluator maps: GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 and the MAP2 range.
+            if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) return &ctx.eval.map1_enabled[cap - GL_MAP1_COLOR_4];
+            if (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4) return &ctx.eval.map2_enabled[cap - GL_MAP2_COLOR_4];
+            return texture_capability(ctx, cap);  // per-unit texturing enables (api/gl_texture.cpp)
     }
 }
 
@@ -56,6 +61,7 @@ void track_color_material(Context& ctx);  // gl_lighting.cpp
 namespace {
 
 void set_capability(GLenum cap, bool value) {
+    FIXPIPE_COMPILE_INTO_LIST(set_capability(cap, value));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     bool* flag = fixpipe::api::capability(*ctx, cap);
@@ -133,6 +139,7 @@ GLAPI GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
 }
 
 GLAPI void GLAPIENTRY glShadeModel(GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glShadeModel(mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode == GL_FLAT) ctx->raster.shade_model = ShadeModel::Flat;
@@ -141,6 +148,7 @@ GLAPI void GLAPIENTRY glShadeModel(GLenum mode) {
 }
 
 GLAPI void GLAPIENTRY glFrontFace(GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glFrontFace(mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode == GL_CCW) ctx->raster.front_face_ccw = true;
@@ -149,6 +157,7 @@ GLAPI void GLAPIENTRY glFrontFace(GLenum mode) {
 }
 
 GLAPI void GLAPIENTRY glCullFace(GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glCullFace(mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     FaceSet f;
@@ -157,6 +166,7 @@ GLAPI void GLAPIENTRY glCullFace(GLenum mode) {
 }
 
 GLAPI void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glPolygonMode(face, mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     FaceSet f;
@@ -173,6 +183,7 @@ GLAPI void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
 }
 
 GLAPI void GLAPIENTRY glPointSize(GLfloat size) {
+    FIXPIPE_COMPILE_INTO_LIST(glPointSize(size));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (!(size > 0.0f)) return error(ctx, GL_INVALID_VALUE);
@@ -180,6 +191,7 @@ GLAPI void GLAPIENTRY glPointSize(GLfloat size) {
 }
 
 GLAPI void GLAPIENTRY glLineWidth(GLfloat width) {
+    FIXPIPE_COMPILE_INTO_LIST(glLineWidth(width));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (!(width > 0.0f)) return error(ctx, GL_INVALID_VALUE);
@@ -187,6 +199,7 @@ GLAPI void GLAPIENTRY glLineWidth(GLfloat width) {
 }
 
 GLAPI void GLAPIENTRY glDepthFunc(GLenum func) {
+    FIXPIPE_COMPILE_INTO_LIST(glDepthFunc(func));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     CompareFunc f;
@@ -195,14 +208,17 @@ GLAPI void GLAPIENTRY glDepthFunc(GLenum func) {
 }
 
 GLAPI void GLAPIENTRY glDepthMask(GLboolean flag) {
+    FIXPIPE_COMPILE_INTO_LIST(glDepthMask(flag));
     if (Context* ctx = context_outside_begin_end()) ctx->depth.write_mask = flag != GL_FALSE;
 }
 
 GLAPI void GLAPIENTRY glClearDepth(GLclampd depth) {
+    FIXPIPE_COMPILE_INTO_LIST(glClearDepth(depth));
     if (Context* ctx = context_outside_begin_end()) ctx->depth.clear_value = clamp01(depth);
 }
 
 GLAPI void GLAPIENTRY glDepthRange(GLclampd near_val, GLclampd far_val) {
+    FIXPIPE_COMPILE_INTO_LIST(glDepthRange(near_val, far_val));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     ctx->depth.range_near = clamp01(near_val);
@@ -210,14 +226,17 @@ GLAPI void GLAPIENTRY glDepthRange(GLclampd near_val, GLclampd far_val) {
 }
 
 GLAPI void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    FIXPIPE_COMPILE_INTO_LIST(glClearColor(r, g, b, a));
     if (Context* ctx = context_outside_begin_end()) ctx->color.clear_value = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
 }
 
 GLAPI void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+    FIXPIPE_COMPILE_INTO_LIST(glColorMask(r, g, b, a));
     if (Context* ctx = context_outside_begin_end()) ctx->color.write_mask = {r != GL_FALSE, g != GL_FALSE, b != GL_FALSE, a != GL_FALSE};
 }
 
 GLAPI void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+    FIXPIPE_COMPILE_INTO_LIST(glScissor(x, y, width, height));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
@@ -225,6 +244,7 @@ GLAPI void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 }
 
 GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+    FIXPIPE_COMPILE_INTO_LIST(glViewport(x, y, width, height));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
@@ -236,6 +256,7 @@ GLAPI void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height
 }
 
 GLAPI void GLAPIENTRY glHint(GLenum target, GLenum mode) {
+    FIXPIPE_COMPILE_INTO_LIST(glHint(target, mode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) return error(ctx, GL_INVALID_ENUM);

@@ -216,11 +216,104 @@ Image8 scale_ubyte(const Image8& in, int w, int h) {
     return out;
 }
 
+// SGI's generic scaler on 16-bit components: an exact 2:1 reduction averages 2x2 blocks
+// ((a + b + c + d + 2) / 4); otherwise a box filter over [x - conv/2, x + conv/2) (a one-pixel box
+// when enlarging) with wrap-around indexing, (total + 0.5) / area truncated.
+std::vector<std::uint16_t> scale_ushort(const std::vector<std::uint16_t>& in, int wIn, int hIn, int n, int wOut, int hOut) {
+    std::vector<std::uint16_t> out(static_cast<std::size_t>(wOut) * hOut * n);
+    if (wIn == 2 * wOut && hIn == 2 * hOut) {
+        for (int y = 0; y < hOut; ++y)
+            for (int x = 0; x < wOut; ++x)
+                for (int k = 0; k < n; ++k) {
+                    auto at = [&](int xx, int yy) { return static_cast<int>(in[(static_cast<std::size_t>(yy) * wIn + xx) * n + k]); };
+                    out[(static_cast<std::size_t>(y) * wOut + x) * n + k] =
+                        static_cast<std::uint16_t>((at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1) + 2) / 4);
+                }
+    } else {
+        const float convy = static_cast<float>(hIn) / static_cast<float>(hOut);
+        const float convx = static_cast<float>(wIn) / static_cast<float>(wOut);
+        const float halfx = convx / 2, halfy = convy / 2;
+        for (int i = 0; i < hOut; ++i) {
+            const float yc = convy * (static_cast<float>(i) + 0.5f);
+            const float lowy = hIn > hOut ? yc - halfy : yc - 0.5f, highy = hIn > hOut ? yc + halfy : yc + 0.5f;
+            for (int j = 0; j < wOut; ++j) {
+                const float xc = convx * (static_cast<float>(j) + 0.5f);
+                const float lowx = wIn > wOut ? xc - halfx : xc - 0.5f, highx = wIn > wOut ? xc + halfx : xc + 0.5f;
+                float totals[4] = {0, 0, 0, 0}, area = 0.0f;
+                float y = lowy;
+                int yint = static_cast<int>(std::floor(y));
+                while (y < highy) {
+                    const int yi = ((yint % hIn) + hIn) % hIn;
+                    const float yp = highy < static_cast<float>(yint + 1) ? highy - y : static_cast<float>(yint + 1) - y;
+                    float x = lowx;
+                    int xint = static_cast<int>(std::floor(x));
+                    while (x < highx) {
+                        const int xi = ((xint % wIn) + wIn) % wIn;
+                        const float xp = highx < static_cast<float>(xint + 1) ? highx - x : static_cast<float>(xint + 1) - x;
+                        const float percent = xp * yp;
+                        area += percent;
+                        for (int k = 0; k < n; ++k) totals[k] += static_cast<float>(in[(static_cast<std::size_t>(yi) * wIn + xi) * n + k]) * percent;
+                        ++xint;
+                        x = static_cast<float>(xint);
+                    }
+                    ++yint;
+                    y = static_cast<float>(yint);
+                }
+                for (int k = 0; k < n; ++k)
+                    out[(static_cast<std::size_t>(i) * wOut + j) * n + k] =
+                        static_cast<std::uint16_t>(std::clamp((totals[k] + 0.5f) / area, 0.0f, 65535.0f));
+            }
+        }
+    }
+    return out;
+}
+
 void upload(GLenum target, bool two_d, GLint level, GLint internal_format, const Image8& im, GLenum format) {
     if (two_d)
         glTexImage2D(target, level, internal_format, im.w, im.h, 0, format, GL_UNSIGNED_BYTE, im.data.data());
     else
         glTexImage1D(target, level, internal_format, im.w, 0, format, GL_UNSIGNED_BYTE, im.data.data());
+}
+
+// SGI's 1D builder: the image widened to 16 bits (x * 257), each level made from the previous
+// one with the generic scaler, uploaded as GL_UNSIGNED_SHORT.
+GLint build_1d(GLenum target, GLint internal_format, GLsizei width, GLenum format, GLenum type, const void* data,
+               GLint max_size) {
+    const UnpackState saved = read_unpack();
+    std::vector<std::uint16_t> cur;
+    int n = format_components(format);
+    GLenum up_format = format;
+    if (type == GL_UNSIGNED_BYTE) {
+        const Image8 im = read_ubyte_image(saved, width, 1, n, data);
+        cur.resize(im.data.size());
+        for (std::size_t i = 0; i < cur.size(); ++i) cur[i] = static_cast<std::uint16_t>(im.data[i] * 257);
+    } else {
+        glTexImage1D(target, 0, internal_format, width, 0, format, type, data);
+        std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * 4);
+        GLint pack_alignment = 4;
+        glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glGetTexImage(target, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+        glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment);
+        n = 4;
+        up_format = GL_RGBA;
+        cur.resize(rgba.size());
+        for (std::size_t i = 0; i < cur.size(); ++i) cur[i] = static_cast<std::uint16_t>(rgba[i] * 257);
+    }
+    int new_width = std::min(nearest_power(width), std::max(1, static_cast<int>(max_size)));
+    int cur_width = width;
+    set_unpack(UnpackState{2, 0, 0, 0, GL_FALSE});
+    for (int level = 0;; ++level) {
+        if (cur_width != new_width) {
+            cur = scale_ushort(cur, cur_width, 1, n, new_width, 1);
+            cur_width = new_width;
+        }
+        glTexImage1D(target, level, internal_format, cur_width, 0, up_format, GL_UNSIGNED_SHORT, cur.data());
+        if (new_width == 1) break;
+        new_width /= 2;
+    }
+    set_unpack(saved);
+    return 0;
 }
 
 GLint build_mipmaps(GLenum target, bool two_d, GLint internal_format, GLsizei width, GLsizei height, GLenum format,
@@ -230,6 +323,7 @@ GLint build_mipmaps(GLenum target, bool two_d, GLint internal_format, GLsizei wi
     if (two_d ? target != GL_TEXTURE_2D : target != GL_TEXTURE_1D) return GLU_INVALID_ENUM;
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (!two_d) return build_1d(target, internal_format, width, format, type, data, max_size);
     int w = std::min(nearest_power(width), std::max(1, static_cast<int>(max_size)));
     int h = two_d ? std::min(nearest_power(height), std::max(1, static_cast<int>(max_size))) : 1;
     const UnpackState saved = read_unpack();
@@ -310,51 +404,7 @@ GLAPI GLint GLAPIENTRY FIXPIPE_GLU_ENTRY(gluScaleImage)(GLenum format, GLsizei w
     const Image8 src8 = read_ubyte_image(ps, wIn, hIn, n, dataIn);
     std::vector<std::uint16_t> in(src8.data.size());
     for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<std::uint16_t>(src8.data[i] * 257);
-    std::vector<std::uint16_t> out(static_cast<std::size_t>(wOut) * hOut * n);
-    if (wIn == 2 * wOut && hIn == 2 * hOut) {
-        for (int y = 0; y < hOut; ++y)
-            for (int x = 0; x < wOut; ++x)
-                for (int k = 0; k < n; ++k) {
-                    auto at = [&](int xx, int yy) { return static_cast<int>(in[(static_cast<std::size_t>(yy) * wIn + xx) * n + k]); };
-                    out[(static_cast<std::size_t>(y) * wOut + x) * n + k] =
-                        static_cast<std::uint16_t>((at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1) + 2) / 4);
-                }
-    } else {
-        const float convy = static_cast<float>(hIn) / static_cast<float>(hOut);
-        const float convx = static_cast<float>(wIn) / static_cast<float>(wOut);
-        const float halfx = convx / 2, halfy = convy / 2;
-        for (int i = 0; i < hOut; ++i) {
-            const float yc = convy * (static_cast<float>(i) + 0.5f);
-            const float lowy = hIn > hOut ? yc - halfy : yc - 0.5f, highy = hIn > hOut ? yc + halfy : yc + 0.5f;
-            for (int j = 0; j < wOut; ++j) {
-                const float xc = convx * (static_cast<float>(j) + 0.5f);
-                const float lowx = wIn > wOut ? xc - halfx : xc - 0.5f, highx = wIn > wOut ? xc + halfx : xc + 0.5f;
-                float totals[4] = {0, 0, 0, 0}, area = 0.0f;
-                float y = lowy;
-                int yint = static_cast<int>(std::floor(y));
-                while (y < highy) {
-                    const int yi = ((yint % hIn) + hIn) % hIn;
-                    const float yp = highy < static_cast<float>(yint + 1) ? highy - y : static_cast<float>(yint + 1) - y;
-                    float x = lowx;
-                    int xint = static_cast<int>(std::floor(x));
-                    while (x < highx) {
-                        const int xi = ((xint % wIn) + wIn) % wIn;
-                        const float xp = highx < static_cast<float>(xint + 1) ? highx - x : static_cast<float>(xint + 1) - x;
-                        const float percent = xp * yp;
-                        area += percent;
-                        for (int k = 0; k < n; ++k) totals[k] += static_cast<float>(in[(static_cast<std::size_t>(yi) * wIn + xi) * n + k]) * percent;
-                        ++xint;
-                        x = static_cast<float>(xint);
-                    }
-                    ++yint;
-                    y = static_cast<float>(yint);
-                }
-                for (int k = 0; k < n; ++k)
-                    out[(static_cast<std::size_t>(i) * wOut + j) * n + k] =
-                        static_cast<std::uint16_t>(std::clamp((totals[k] + 0.5f) / area, 0.0f, 65535.0f));
-            }
-        }
-    }
+    const std::vector<std::uint16_t> out = scale_ushort(in, wIn, hIn, n, wOut, hOut);
     // Pack with the caller's pack state.
     GLint alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
     glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);

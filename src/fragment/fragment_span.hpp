@@ -30,12 +30,14 @@ struct FragmentSpan {
     }
 };
 
+// Slots in `constant_slots` take their constant value even when planes are given.
 // Fill z and the live varyings of a span from planes (perspective-correct: each varying plane is
 // premultiplied by 1/w and multiplied back by the reciprocal of the interpolated 1/w), or from
 // constant values when `planes` is null.
 inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z_plane,
                              const raster::AttributePlane& w_plane, const VaryingSet& vs,
-                             const raster::AttributePlane* planes, const float* constant) {
+                             const raster::AttributePlane* planes, const float* constant,
+                             std::uint32_t constant_slots = 0) {
     const int n = span.length;
     const float fy = static_cast<float>(span.row);
     // w = 1 / (interpolated 1/w), one true division per pixel; each varying is then multiplied
@@ -49,7 +51,7 @@ inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z
     for (int j = 0; j < vs.count; ++j) {
         const int k = vs.slot[j];
         float* out = span.varying[k];
-        if (!planes) {
+        if (!planes || (constant_slots >> k & 1u)) {
             for (int i = 0; i < n; ++i) out[i] = constant[k];
         } else {
             const raster::AttributePlane p = planes[k];

@@ -188,7 +188,9 @@ std::string output_path() {
   for (int y = 0; y < w.height; ++y)
     std::memcpy(&flipped[static_cast<std::size_t>(y) * row],
                 &w.pixels[static_cast<std::size_t>(w.height - 1 - y) * row], row);
-  const std::string tmp = path + ".tmp-" + std::to_string(static_cast<long>(getpid()));
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, ".tmp-%ld", static_cast<long>(getpid()));
+  const std::string tmp = path + suffix;
   if (!stbi_write_png(tmp.c_str(), w.width, w.height, 4, flipped.data(), static_cast<int>(row))) {
     std::remove(tmp.c_str());
     fatal("cannot write %s", tmp.c_str());
@@ -315,29 +317,41 @@ void run_due_timers() {
   for (const Timer &t : due) t.func(t.value);
 }
 
-void render_window(Window &w) {
+// Reshape (when needed), the one-time status report, then display. Callbacks may create windows,
+// which moves the window table: after each callback the window is looked up again by id.
+void render_window(int id) {
   State &s = g();
-  make_current(w);
-  if (w.needs_reshape) {
-    w.needs_reshape = false;
-    if (w.cb.reshape) w.cb.reshape(w.width, w.height);
-    else glViewport(0, 0, w.width, w.height);
+  Window *w = window(id);
+  if (!w) return;
+  make_current(*w);
+  if (w->needs_reshape) {
+    w->needs_reshape = false;
+    if (w->cb.reshape) w->cb.reshape(w->width, w->height);
+    else glViewport(0, 0, w->width, w->height);
+    if (!(w = window(id))) return;
   }
-  if (!w.status_reported) {
-    w.status_reported = true;
-    if (w.cb.window_status) w.cb.window_status(GLUT_FULLY_RETAINED);
-    else if (w.cb.visibility) w.cb.visibility(GLUT_VISIBLE);
-    if (!window(w.id)) return; // destroyed by its own callback
+  if (!w->status_reported) {
+    w->status_reported = true;
+    if (w->cb.window_status) w->cb.window_status(GLUT_FULLY_RETAINED);
+    else if (w->cb.visibility) w->cb.visibility(GLUT_VISIBLE);
+    if (!(w = window(id))) return; // destroyed by its own callback
+    make_current(*w);
   }
-  if (!w.cb.display) fatal("no display callback registered for window %d", w.id);
+  if (!w->cb.display) fatal("no display callback registered for window %d", id);
   fpglut::reset_font_raster_tracking();
-  w.redisplay = false;
-  s.displaying = w.id;
-  w.cb.display();
+  w->redisplay = false;
+  s.displaying = id;
+  w->cb.display();
   s.displaying = 0;
   if (s.gldebug) report_gl_errors("the display callback");
-  Window *still = window(w.id);
-  if (still && w.id == s.capture_id && s.frame == s.last_frame) capture_and_exit(*still);
+  Window *still = window(id);
+  if (still && id == s.capture_id && s.frame == s.last_frame) capture_and_exit(*still);
+}
+
+MenuItem &menu_item(const char *fn, int item) {
+  Menu *m = current_menu(fn);
+  if (item < 1 || item > static_cast<int>(m->items.size())) fatal("%s: no item %d in the current menu", fn, item);
+  return m->items[static_cast<std::size_t>(item - 1)];
 }
 
 } // namespace
@@ -440,7 +454,7 @@ GLUTAPI void APIENTRY glutMainLoop(void) {
     }
     if (!window(s.capture_id)) fatal("window %d was destroyed: no image to write", s.capture_id);
     for (std::size_t i = 0; i < s.windows.size(); ++i)
-      if (s.windows[i].alive) render_window(s.windows[i]);
+      if (s.windows[i].alive) render_window(static_cast<int>(i) + 1);
   }
   // Not reached: the capture window's display in the last frame exits.
   fatal("internal error: the main loop ended without writing an image");
@@ -572,12 +586,6 @@ GLUTAPI void APIENTRY glutAddMenuEntry(const char *label, int value) {
 
 GLUTAPI void APIENTRY glutAddSubMenu(const char *label, int submenu) {
   current_menu("glutAddSubMenu")->items.push_back(MenuItem{label ? label : "", submenu, true});
-}
-
-static MenuItem &menu_item(const char *fn, int item) {
-  Menu *m = current_menu(fn);
-  if (item < 1 || item > static_cast<int>(m->items.size())) fatal("%s: no item %d in the current menu", fn, item);
-  return m->items[static_cast<std::size_t>(item - 1)];
 }
 
 GLUTAPI void APIENTRY glutChangeToMenuEntry(int item, const char *label, int value) {

@@ -4,6 +4,7 @@
 #include "raster/line_point.hpp"
 #include "raster/line_stipple.hpp"
 #include "raster/polygon_offset.hpp"
+#include "raster/smooth_line.hpp"
 
 namespace fixpipe {
 
@@ -19,6 +20,7 @@ public:
         : s_(s), v_(v), sink_{&s.fragment} {
         tri_.varyings = &s.varyings;
         tri_.two_sided = s.two_sided;
+        tri_.constant_slots = s.constant_slots;
         tri_.cull = s.cull;
         tri_.front_face_ccw = s.front_face_ccw;
         unfilled_ = s.front_mode != PolygonMode::Fill || s.back_mode != PolygonMode::Fill;
@@ -66,6 +68,7 @@ public:
         raster::LineOptions opt;
         opt.varyings = &s_.varyings;
         opt.flat = s_.flat_shading ? &b : nullptr;  // lines: the second vertex
+        opt.constant_slots = s_.constant_slots;
         opt.width = s_.line_width;
         std::uint32_t user_any = 0;
         if (s_.frag_ops.clip.count) {  // user clip planes (issue 6)
@@ -91,7 +94,12 @@ public:
         raster::PointOptions opt;
         opt.varyings = &s_.varyings;
         opt.size = s_.point_size;
+        opt.smooth = s_.frag_ops.point_smooth;  // issue 6
+        // Point parameters (issue 6): the size derived from the eye distance, clamped to [min, max].
+        const PointSizeConfig& psz = s_.frag_ops.point_size;
+        if (psz.attenuated || psz.min > 1.0f || psz.max < psz.size) opt.size = psz.derived(v.eye[2]);
         opt.flat = s_.flat_shading;
+        opt.constant_slots = s_.constant_slots;
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
 
@@ -134,6 +142,7 @@ private:
             raster::LineOptions lo;
             lo.varyings = &s_.varyings;
             lo.flat = flat;
+            lo.constant_slots = s_.constant_slots;
             lo.width = s_.line_width;
             stipple_counter_ = 0;  // line stipple restarts with each polygon (issue 6)
             // Mesa draws the outline starting with the edge that leaves the provoking vertex (the
@@ -145,7 +154,9 @@ private:
             raster::PointOptions po;
             po.varyings = &s_.varyings;
             po.size = s_.point_size;
+            po.smooth = s_.frag_ops.point_smooth;  // issue 6
             po.flat = flat != nullptr;
+            po.constant_slots = s_.constant_slots;
             if (draw_ca) raster::rasterize_point(flat_copy(off_v[2], flat), s_.clip_rect, po, sink_);
             if (draw_ab) raster::rasterize_point(flat_copy(off_v[0], flat), s_.clip_rect, po, sink_);
             if (draw_bc) raster::rasterize_point(flat_copy(off_v[1], flat), s_.clip_rect, po, sink_);
@@ -155,13 +166,15 @@ private:
     // A line in window coordinates, cut into dashes when line stipple is on (issue 6).
     void draw_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
         if (!s_.frag_ops.line_stipple.enabled) {
-            raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
+            one_line(a, b, opt);
             return;
         }
         raster::stipple_line(a, b, s_.frag_ops.line_stipple, stipple_counter_,
-                             [&](const PipelineVertex& p, const PipelineVertex& q) {
-                                 raster::rasterize_line(p, q, s_.clip_rect, opt, sink_);
-                             });
+                             [&](const PipelineVertex& p, const PipelineVertex& q) { one_line(p, q, opt); });
+    }
+    void one_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
+        if (s_.frag_ops.line_smooth) raster::rasterize_smooth_line(a, b, s_.clip_rect, opt, sink_);  // GL_LINE_SMOOTH
+        else raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
     }
 
     // A filled triangle, with polygon offset and polygon stipple when enabled (issue 6).

@@ -21,6 +21,7 @@ struct PrimitiveState {
     ViewportTransform viewport;
     raster::PixelRect clip_rect;
     VaryingSet varyings;  // the slots the batch's state needs interpolated
+    std::uint32_t constant_slots = 0;  // slots whose value is the same for the whole batch
     bool flat_shading = false;
     bool two_sided = false;  // two-sided lighting: back faces use PipelineVertex::back_color
     bool front_face_ccw = true;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "state/limits.hpp"
@@ -27,10 +28,33 @@ struct LineStippleConfig {
     std::uint16_t pattern = 0xFFFF;
 };
 
+// Derived point size (GL 1.5 section 3.3): size / sqrt(a + b*|z_eye| + c*z_eye^2), clamped to
+// [min, max], evaluated in the order of Mesa's fixed-function vertex program.
+struct PointSizeConfig {
+    bool attenuated = false;
+    float size = 1.0f;  // glPointSize, unclamped
+    float min = 0.0f, max = 255.0f;
+    float a = 1.0f, b = 0.0f, c = 0.0f;
+    float derived(float z_eye) const {
+        float s = size;
+        if (attenuated) {
+            const float d = z_eye < 0.0f ? -z_eye : z_eye;
+            const float q = (a + d * b) + (d * d) * c;
+            s = (1.0f / std::sqrt(q)) * size;
+        }
+        s = s > min ? s : min;
+        s = s < max ? s : max;
+        return s > 255.0f ? 255.0f : s;
+    }
+};
+
 struct PrimitiveOpsConfig {
+    PointSizeConfig point_size;
     PolygonOffsetConfig offset;
     UserClipConfig clip;
     LineStippleConfig line_stipple;
+    bool point_smooth = false;  // GL_POINT_SMOOTH
+    bool line_smooth = false;   // GL_LINE_SMOOTH
     bool polygon_stipple = false;
     const std::array<std::uint32_t, 32>* stipple_pattern = nullptr;
 };

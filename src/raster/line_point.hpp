@@ -12,6 +12,7 @@ struct LineOptions {
     const VaryingSet* varyings = nullptr;
     const PipelineVertex* flat = nullptr;  // flat shading: the provoking vertex
     float width = 1.0f;
+    std::uint32_t constant_slots = 0;  // slots constant over the batch: not interpolated
 };
 
 // Window-space segment a -> b (the first pixel is drawn, the last is not, as the diamond-exit
@@ -23,6 +24,8 @@ struct PointOptions {
     const VaryingSet* varyings = nullptr;
     float size = 1.0f;
     bool flat = false;  // flat shading: varyings are constant, not perspective-corrected
+    std::uint32_t constant_slots = 0;
+    bool smooth = false;  // GL_POINT_SMOOTH (issue 6, raster/smooth_point.hpp)
 };
 
 void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const FragmentSink& sink);

@@ -26,6 +26,7 @@ struct TriangleOptions {
     CullMode cull = CullMode::None;
     bool front_face_ccw = true;
     bool two_sided = false;  // back-facing triangles take their colours from back_color
+    std::uint32_t constant_slots = 0;  // slots that are constant over the batch: not interpolated
 };
 
 // The value of varying slot k that a primitive of the given facing uses at vertex v.
@@ -157,22 +158,25 @@ void rasterize_triangle(const PipelineVertex& a, const PipelineVertex& b, const 
     const AttributePlane w_plane = setup.plane(v[0]->window[3], v[1]->window[3], v[2]->window[3]);
     const VaryingSet& vs = *opt.varyings;
     const bool back = opt.two_sided && !front;
+    // Flat shading makes the colours (slots 0-7) the provoking vertex's; other varyings, texture
+    // coordinates among them, are still interpolated (GL 1.5 section 2.14.7).
+    const std::uint32_t constant = opt.constant_slots | (opt.flat ? kFlatShadedSlots : 0u);
     AttributePlane planes[kMaxVaryings];
     float flat_value[kMaxVaryings];
     for (int j = 0; j < vs.count; ++j) {
         const int k = vs.slot[j];
-        if (opt.flat) {
-            flat_value[k] = varying_value(*opt.flat, k, back);
-        } else {
-            planes[k] = setup.plane(varying_value(*v[0], k, back) * v[0]->window[3],
-                                    varying_value(*v[1], k, back) * v[1]->window[3],
-                                    varying_value(*v[2], k, back) * v[2]->window[3]);
-        }
+        // Constant and flat slots keep one value exactly (the third vertex is the provoking one).
+        flat_value[k] = varying_value(opt.flat ? *opt.flat : *v[2], k, back);
+        planes[k] = (constant >> k & 1u)
+                        ? AttributePlane{0.0f, 0.0f, flat_value[k] * w_plane.a0}
+                        : setup.plane(varying_value(*v[0], k, back) * v[0]->window[3],
+                                      varying_value(*v[1], k, back) * v[1]->window[3],
+                                      varying_value(*v[2], k, back) * v[2]->window[3]);
     }
 
     FragmentSpan span;
     span.front_facing = front;
-    span.planes = opt.flat ? nullptr : planes;
+    span.planes = planes;
     span.w_plane = w_plane;
     for (std::int64_t py = by0; py <= by1; ++py) {
         std::int64_t lo = bx0, hi = bx1;
@@ -182,7 +186,7 @@ void rasterize_triangle(const PipelineVertex& a, const PipelineVertex& b, const 
         for (std::int64_t x = lo; x <= hi; x += FragmentSpan::kMaxLength) {
             const int n = static_cast<int>(std::min<std::int64_t>(FragmentSpan::kMaxLength, hi - x + 1));
             span.begin(static_cast<int>(x), static_cast<int>(py), n);
-            interpolate_span(span, z_plane, w_plane, vs, opt.flat ? nullptr : planes, flat_value);
+            interpolate_span(span, z_plane, w_plane, vs, planes, flat_value, constant);
             sink(span);
         }
     }

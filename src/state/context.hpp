@@ -10,6 +10,8 @@
 
 #include "framebuffer/framebuffer.hpp"
 #include "state/client_state.hpp"
+#include "state/display_lists.hpp"
+#include "state/evaluator_state.hpp"
 #include "state/fragment_state.hpp"
 #include "state/gl_types.hpp"
 #include "state/lighting_state.hpp"
@@ -93,6 +95,46 @@ struct ImmediateState {
     // glDrawElements feeds its vertices through this batch too; indexed draws split quads along the
     // other diagonal (rules section 2).
     bool indexed = false;
+    // Varying slots whose attribute was given between glBegin and glEnd (bit per slot). Mesa sends
+    // an attribute that stays at its current value as a constant, which interpolates exactly;
+    // only attributes given per vertex are interpolated.
+    std::uint32_t per_vertex_slots = 0;
+};
+
+// Attribute stack frames (GL 1.5 section 6.1.14): what glPushAttrib and glPushClientAttrib save;
+// api/gl_attrib.cpp restores the groups a frame's mask names.
+struct AttribFrame {
+    GLbitfield mask = 0;
+    CurrentAttributes current;
+    float fog_coord = 0.0f;
+    RasterPosState raster_pos;
+    RasterState raster;
+    DepthState depth;
+    ColorState color;
+    bool scissor_enabled = false;
+    ScissorBox scissor;
+    HintState hints;
+    Viewport viewport;
+    MatrixMode matrix_mode = MatrixMode::Modelview;
+    LightingState lighting;
+    FragmentOpsState ops;
+    std::array<TextureUnitState, limits::kTextureUnits> units;
+    int active_texture = 0;
+    GLuint list_base = 0;
+    std::vector<bool> enables;  // kCapabilities, then kUnitCapabilities for each unit
+};
+
+struct ClientFrame {
+    GLbitfield mask = 0;
+    PixelStoreState pack, unpack;
+    ClientArrays arrays;
+    GLuint array_buffer = 0, element_array_buffer = 0;
+    int client_active = 0;
+};
+
+struct AttribStacks {
+    std::vector<AttribFrame> server;
+    std::vector<ClientFrame> client;
 };
 
 struct Context {
@@ -140,6 +182,12 @@ struct Context {
     // Vertex arrays and buffer objects (state/client_state.hpp).
     ClientArrays arrays;
     BufferObjects buffers;
+    // Display lists (state/display_lists.hpp).
+    DisplayListState lists;
+    // glPushAttrib / glPushClientAttrib stacks.
+    AttribStacks attrib;
+    // Evaluator maps, grids and enables (state/evaluator_state.hpp).
+    EvaluatorState eval;
 
     // Drawing surface.
     ColorFormat color_format;

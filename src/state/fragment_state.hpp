@@ -114,6 +114,13 @@ struct PixelTransferState {
         std::vector<float>{0.0f}, std::vector<float>{0.0f}, std::vector<float>{0.0f}, std::vector<float>{0.0f}};
 };
 
+// Point parameters (GL 1.5 section 3.3).
+struct PointParamState {
+    float size_min = 0.0f, size_max = 255.0f;  // GL_POINT_SIZE_MIN / MAX (max: the largest supported size)
+    float fade_threshold = 1.0f;               // GL_POINT_FADE_THRESHOLD_SIZE (recorded; llvmpipe applies no fade)
+    float attenuation[3] = {1.0f, 0.0f, 0.0f}; // GL_POINT_DISTANCE_ATTENUATION
+};
+
 struct FragmentOpsState {
     BlendState blend;
     AlphaTestState alpha;
@@ -125,6 +132,7 @@ struct FragmentOpsState {
     ClipPlaneState clip;
     float current_fog_coord = 0.0f;  // glFogCoord (GL 1.5 table 6.5)
     RasterPosState raster_pos;
+    PointParamState point;
     PixelTransferState pixel;
 };
 

@@ -96,6 +96,12 @@ void prepare_lighting(const LightingState& st, const Matrix& mv, bool normalize,
     out.model_ambient = st.model_ambient;
     out.material = st.material;
     out.vertex_materials = st.vertex_materials.empty() ? nullptr : &st.vertex_materials;
+    out.zero_shininess = true;
+    auto check_zero = [&](const MaterialPair& m) {
+        if (m.front.shininess != 0.0f || (st.two_side && m.back.shininess != 0.0f)) out.zero_shininess = false;
+    };
+    check_zero(st.material);
+    for (const MaterialPair& m : st.vertex_materials) check_zero(m);
     out.color_material_front = out.color_material_back = 0;
     if (color_material) {
         const std::uint8_t bits = color_material_bits(st.color_material_mode);
@@ -213,7 +219,7 @@ void light_face(const LightingSetup& s, const FaceInputs& face, const float colo
         float lit_a = 1.0f;
         float lit_d = nl > 0.0f ? nl : 0.0f;
         float lit_s;
-        if (shininess == 0.0f) lit_s = nl > 0.0f ? 1.0f : 0.0f;
+        if (s.zero_shininess) lit_s = nl > 0.0f ? 1.0f : 0.0f;
         else lit_s = nl > 0.0f ? lighting_pow(nh > 0.0f ? nh : 0.0f, shininess) : 0.0f;
         if (t.scaled) {
             lit_a = t.factor;

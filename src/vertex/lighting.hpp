@@ -45,6 +45,10 @@ struct LightingSetup {
     Vec4 model_ambient{};
     MaterialPair material;                                   // the material for vertices without their own
     const std::vector<MaterialPair>* vertex_materials = nullptr;  // per-vertex materials, or null
+    // Mesa's shortcut for a zero shininess: the specular factor is then (n.L > 0) alone, instead of
+    // (n.L > 0) * max(n.h, 0)^0 (which is 0 for n.h <= 0, pow(0, y) being 0). It takes it only when
+    // the front shininess is 0 and, with two-sided lighting, the back one too.
+    bool zero_shininess = false;
     // Colour material: the vertex colour replaces these terms of these faces.
     std::uint8_t color_material_front = 0, color_material_back = 0;  // MaterialBits
 };

@@ -15,6 +15,8 @@ inline constexpr int kVaryingSecondary = 4;  // secondary colour RGBA (separate 
 inline constexpr int kVaryingTexcoord = 8;   // texture unit u: slots 8 + 4u .. 11 + 4u (s, t, r, q)
 inline constexpr int kVaryingFog = kVaryingTexcoord + 4 * limits::kTextureUnits;  // fog coordinate
 inline constexpr int kMaxVaryings = kVaryingFog + 1;
+// The slots flat shading holds at the provoking vertex's value: primary and secondary colour.
+inline constexpr std::uint32_t kFlatShadedSlots = 0xFFu;
 
 // Which varying slots a batch carries, as a compact list the inner loops walk.
 struct VaryingSet {

@@ -6,8 +6,9 @@ namespace fixpipe {
 
 namespace {
 
-float dot4(const float a[4], const float b[4]) { return ((a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]) + a[3] * b[3]; }
-float dot3(const float a[3], const float b[3]) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
+// Dot products as Mesa's vertex program evaluates them: summed from the last component.
+float dot4(const float a[4], const float b[4]) { return a[0] * b[0] + (a[1] * b[1] + (a[2] * b[2] + a[3] * b[3])); }
+float dot3(const float a[3], const float b[3]) { return a[0] * b[0] + (a[1] * b[1] + a[2] * b[2]); }
 
 void normalize3(float v[3]) {
     const float d = dot3(v, v);

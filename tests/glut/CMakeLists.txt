@@ -6,6 +6,7 @@
 #  - glut-<program>: complete GLUT programs (programs/*.c), each built unmodified against
 #    fixpipe-glut and against fixpipe-glut-mesa; ctest runs both and compares the two PNGs at the
 #    cross-check's default tolerance with fixpipe-compare --images (tools/compare).
+#  - installed_pkgconfig: install, build a program with pkg-config fixpipe-glut(-mesa), compare.
 if(NOT TARGET fixpipe-glut)
   return()
 endif()
@@ -123,3 +124,15 @@ function(glut_program name)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/programs.cmake)
+
+# ---- Installed: pkg-config fixpipe-glut / fixpipe-glut-mesa ----------------------------------------------------
+set(GLUT_INSTALL_MESA OFF)
+if(TARGET fixpipe-glut-mesa)
+  set(GLUT_INSTALL_MESA ON)
+endif()
+add_test(NAME glut.installed_pkgconfig
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/programs/listing27_heightplot.c
+                 -DCOMPARE=$<TARGET_FILE:fixpipe-compare> -DCC=${CMAKE_C_COMPILER} -DMESA=${GLUT_INSTALL_MESA}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install.cmake)
+set_tests_properties(glut.installed_pkgconfig PROPERTIES LABELS glut RUN_SERIAL ON)

@@ -13,6 +13,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#define PI 3.14159265358979323846
+
 typedef struct { double x, y, z; } V3;
 static V3 sub(V3 a, V3 b) { V3 r = {a.x - b.x, a.y - b.y, a.z - b.z}; return r; }
 static V3 cross(V3 a, V3 b) { V3 r = {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; return r; }
@@ -25,7 +27,7 @@ static V3 cur_n;
 static int winding_bad, outward_bad, unit_bad, tris, sign;
 static double volume;
 static int torus_mode;
-static double torus_R;
+static double torus_R, centre_z; /* the cone's centre lies above its base */
 
 static void triangle(int a, int b, int c) {
   V3 g = cross(sub(pos[b], pos[a]), sub(pos[c], pos[a]));
@@ -34,7 +36,7 @@ static void triangle(int a, int b, int c) {
   V3 n = {nrm[a].x + nrm[b].x + nrm[c].x, nrm[a].y + nrm[b].y + nrm[c].y, nrm[a].z + nrm[b].z + nrm[c].z};
   if (sign * dot(g, n) <= 0) ++winding_bad;
   V3 m = {(pos[a].x + pos[b].x + pos[c].x) / 3, (pos[a].y + pos[b].y + pos[c].y) / 3, (pos[a].z + pos[b].z + pos[c].z) / 3};
-  V3 centre = {0, 0, 0};
+  V3 centre = {0, 0, centre_z};
   if (torus_mode) {
     double l = sqrt(m.x * m.x + m.y * m.y);
     centre.x = torus_R * m.x / l;
@@ -98,23 +100,23 @@ static void octa(void) { glutSolidOctahedron(); }
 static void icosa(void) { glutSolidIcosahedron(); }
 static void dodeca(void) { glutSolidDodecahedron(); }
 static void sphere(void) { glutSolidSphere(1.0, 12, 6); }
-static void cone(void) { glutSolidCone(1.0, 2.0, 8, 3); }
+static void cone(void) { centre_z = 0.5; glutSolidCone(1.0, 2.0, 8, 3); centre_z = 0; }
 static void torus(void) { torus_mode = 1; torus_R = 1.0; glutSolidTorus(0.25, 1.0, 8, 12); torus_mode = 0; }
 static void teapot(void) { glutSolidTeapot(1.0); }
 
 int main(void) {
   const double phi = (1 + sqrt(5.0)) / 2;
-  const double a_tet = sqrt(8.0 / 3.0), a_ico = 1.0 / sin(2 * M_PI / 5), a_dod = 2.0 / phi;
+  const double a_tet = sqrt(8.0 / 3.0), a_ico = 1.0 / sin(2 * PI / 5), a_dod = 2.0 / phi;
   /* Polygon volumes: the tessellated sphere, cone and torus are computed from their facets:
    * sphere with n slices, m stacks = sum over bands of the frusta/cones of a regular n-gon. */
   double v_sphere = 0;
   for (int j = 0; j < 6; ++j) {
-    double z0 = cos(M_PI * j / 6), z1 = cos(M_PI * (j + 1) / 6), r0 = sin(M_PI * j / 6), r1 = sin(M_PI * (j + 1) / 6);
-    double k = 0.5 * 12 * sin(2 * M_PI / 12); /* area of the regular 12-gon of unit radius */
+    double z0 = cos(PI * j / 6), z1 = cos(PI * (j + 1) / 6), r0 = sin(PI * j / 6), r1 = sin(PI * (j + 1) / 6);
+    double k = 0.5 * 12 * sin(2 * PI / 12); /* area of the regular 12-gon of unit radius */
     /* prismatoid between the two 12-gons (each quad split along the same diagonal) */
     v_sphere += (z0 - z1) / 3.0 * k * (r0 * r0 + r0 * r1 + r1 * r1);
   }
-  double k8 = 0.5 * 8 * sin(2 * M_PI / 8);
+  double k8 = 0.5 * 8 * sin(2 * PI / 8);
   double v_cone = k8 * 1.0 * 2.0 / 3.0;
   check("cube", cube, 1, 8.0, 1e-9, 12);
   check("tetrahedron", tetra, 1, a_tet * a_tet * a_tet / (6 * sqrt(2.0)), 1e-9, 4);

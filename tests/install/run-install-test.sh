@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install test: `cmake --install` this build into a temporary prefix, then check
-#   - the layout: versioned library + symlinks, headers, fixpipe.pc, the CMake package, bin/heightplot;
+#   - the layout: versioned library + symlinks, every header of include/, fixpipe.pc, the CMake package,
+#     bin/heightplot;
 #   - readelf: SONAME libfixpipe.so.<major>, no NEEDED Mesa/GL/GLU library; heightplot's RUNPATH;
 #   - nm: the library exports only gl*, glu* and OSMesa* functions (no C++ symbols);
 #   - the exported CMake target needs neither glm nor Threads;
@@ -63,12 +64,12 @@ done
   fail "$libdir/libfixpipe.so.$major is not a symlink to libfixpipe.so.$version"
 [[ "$(readlink "$prefix/$libdir/libfixpipe.so" 2>/dev/null)" == "libfixpipe.so.$major" ]] ||
   fail "$libdir/libfixpipe.so is not a symlink to libfixpipe.so.$major"
-# Every public header of the source tree is installed (and nothing else lands in include/).
+# Every public header of the source tree is installed, unchanged, at the same place under include/
+# (other components may install more, e.g. a GLUT variant in its own subfolder).
 src_include="$(cd "$source_dir/../../include" && pwd)"
-diff <(cd "$src_include" && find . -type f \( -name '*.h' -o -name '*.hpp' \) | sort) \
-     <(cd "$prefix/include" && find . -type f | sort) >"$work/headers.diff" ||
-  fail "installed headers differ from include/ (< source only, > installed only):
-$(cat "$work/headers.diff")"
+while IFS= read -r header; do
+  cmp -s "$src_include/$header" "$prefix/include/$header" || fail "include/$header is not installed (or differs)"
+done < <(cd "$src_include" && find . -type f \( -name '*.h' -o -name '*.hpp' \) | sed 's|^\./||' | sort)
 
 if [[ -f "$lib" ]]; then
   step "readelf -d: SONAME and dependencies"

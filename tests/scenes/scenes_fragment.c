@@ -467,6 +467,133 @@ static void draw_line_stipple(int w, int h) {
   glDisable(GL_LINE_STIPPLE);
 }
 
+/* Pixel rectangles: glDrawPixels of several formats and zooms (2 x 1.5, -1.5 x -2), with pixel
+ * transfer scale and bias, glBitmap "text" with raster-position moves and colour changes,
+ * glWindowPos, and glCopyPixels of a smooth triangle (overlapping source and destination). */
+static void draw_pixel_rectangles(int w, int h) {
+  static unsigned char img[24 * 18 * 4];
+  static float fimg[24 * 18 * 3];
+  static unsigned char glyph[16 * 2];
+  struct fp_rng rng;
+  fp_rng_seed(&rng, 99);
+  for (int i = 0; i < 24 * 18; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      img[i * 4 + c] = (unsigned char)(fp_rng_next(&rng) & 255u);
+      fimg[i * 3 + c] = fp_rng_range(&rng, -0.1f, 1.1f);
+    }
+    img[i * 4 + 3] = 255;
+  }
+  for (int i = 0; i < 32; ++i) glyph[i] = (unsigned char)(fp_rng_next(&rng) & 255u);
+  fp_ortho_pixels(w, h);
+  glBegin(GL_TRIANGLES);
+  glColor3f(1.0f, 0.0f, 0.0f);
+  glVertex2f(140.0f, 140.0f);
+  glColor3f(0.0f, 1.0f, 0.0f);
+  glVertex2f(250.0f, 150.0f);
+  glColor3f(0.0f, 0.0f, 1.0f);
+  glVertex2f(170.0f, 250.0f);
+  glEnd();
+  glRasterPos2f(4.4f, 6.6f);
+  glDrawPixels(24, 18, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  glRasterPos2f(40.5f, 3.49f);
+  glDrawPixels(24, 18, GL_RGB, GL_FLOAT, fimg);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glRasterPos2i(80, 4);
+  glDrawPixels(13, 11, GL_LUMINANCE, GL_UNSIGNED_BYTE, img);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelZoom(2.0f, 1.5f);
+  glRasterPos2i(4, 40);
+  glDrawPixels(24, 18, GL_BGRA, GL_UNSIGNED_BYTE, img);
+  glPixelZoom(-1.4f, -2.0f); /* no pixel centre falls exactly on a texel boundary (see docs) */
+  glRasterPos2i(120, 110);
+  glDrawPixels(24, 18, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  glPixelZoom(1.0f, 1.0f);
+  glPixelTransferf(GL_RED_SCALE, 0.5f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.25f);
+  glRasterPos2i(60, 60);
+  glDrawPixels(24, 18, GL_RGBA, GL_UNSIGNED_BYTE, img);
+  glPixelTransferf(GL_RED_SCALE, 1.0f);
+  glPixelTransferf(GL_GREEN_BIAS, 0.0f);
+  glColor3f(1.0f, 0.8f, 0.2f);
+  glRasterPos2f(8.3f, 120.7f);
+  for (int k = 0; k < 12; ++k) {
+    glBitmap(14, 16, 1.5f, 2.0f, 9.25f, 0.5f, glyph);
+    if (k == 5) glColor3f(0.2f, 1.0f, 0.9f);
+  }
+  glColor3f(1.0f, 1.0f, 1.0f);
+  glWindowPos2i(10, 230);
+  glBitmap(16, 16, 0.0f, 0.0f, 20.0f, 0.0f, glyph);
+  glBitmap(16, 16, 0.0f, 0.0f, 20.0f, 0.0f, glyph);
+  glRasterPos2i(130, 20);
+  glCopyPixels(140, 140, 110, 110, GL_COLOR);
+  glRasterPos2i(150, 150);
+  glCopyPixels(140, 140, 80, 80, GL_COLOR);
+}
+
+/* Smooth (antialiased) lines of widths 1 to 6 and a strip, blended with SRC_ALPHA,
+ * ONE_MINUS_SRC_ALPHA over a grey background. */
+static void draw_smooth_lines(int w, int h) {
+  struct fp_rng rng;
+  fp_rng_seed(&rng, 5150);
+  glClearColor(0.15f, 0.15f, 0.2f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  fp_ortho_pixels(w, h);
+  glEnable(GL_LINE_SMOOTH);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  for (int i = 0; i < 24; ++i) {
+    glLineWidth(1.0f + (float)(i % 6));
+    glBegin(GL_LINES);
+    glColor3f(fp_rng_range(&rng, 0.3f, 1), fp_rng_range(&rng, 0.3f, 1), fp_rng_range(&rng, 0.3f, 1));
+    glVertex2f(fp_rng_range(&rng, -10, (float)w + 10), fp_rng_range(&rng, -10, (float)h * 0.5f));
+    glColor3f(fp_rng_range(&rng, 0.3f, 1), fp_rng_range(&rng, 0.3f, 1), fp_rng_range(&rng, 0.3f, 1));
+    glVertex2f(fp_rng_range(&rng, -10, (float)w + 10), fp_rng_range(&rng, -10, (float)h * 0.5f));
+    glEnd();
+  }
+  glLineWidth(1.0f);
+  glBegin(GL_LINE_STRIP); /* a smooth strip across the top half */
+  for (int i = 0; i <= 20; ++i) {
+    glColor3f(0.9f, 0.5f + 0.02f * (float)i, 0.3f);
+    glVertex2f(8.0f + 12.0f * (float)i, (float)h * 0.75f + 40.0f * sinf(0.6f * (float)i));
+  }
+  glEnd();
+}
+
+/* Wide aliased and smooth points (round, hard-edged in llvmpipe) of sizes 1 to 24. */
+static void draw_wide_smooth_points(int w, int h) {
+  struct fp_rng rng;
+  fp_rng_seed(&rng, 31337);
+  fp_ortho_pixels(w, h);
+  for (int i = 0; i < 60; ++i) {
+    if (i == 30) glEnable(GL_POINT_SMOOTH);
+    glPointSize(fp_rng_range(&rng, 1.0f, 24.0f));
+    glBegin(GL_POINTS);
+    glColor3f(fp_rng_range(&rng, 0.2f, 1), fp_rng_range(&rng, 0.2f, 1), fp_rng_range(&rng, 0.2f, 1));
+    glVertex2f(fp_rng_range(&rng, 0, (float)w), i < 30 ? fp_rng_range(&rng, 0, (float)h * 0.5f)
+                                                         : fp_rng_range(&rng, (float)h * 0.5f, (float)h));
+    glEnd();
+  }
+}
+
+/* Point parameters: distance attenuation with size limits, points over the plot's samples. */
+static void draw_point_parameters(int w, int h) {
+  static const GLfloat attenuation[3] = {0.1f, 0.2f, 0.03f};
+  plot_camera(w, h);
+  glEnable(GL_DEPTH_TEST);
+  glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, attenuation);
+  glPointParameterf(GL_POINT_SIZE_MIN, 1.5f);
+  glPointParameterf(GL_POINT_SIZE_MAX, 11.0f);
+  glPointSize(16.0f);
+  glBegin(GL_POINTS);
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) {
+      float x = sample(i, 12), y = sample(j, 12);
+      glColor3f(0.5f + 0.5f * x, 0.5f + 0.5f * y, 0.8f);
+      glVertex3f(x * 1.4f, y * 1.4f, gaussian(x, y));
+    }
+  glEnd();
+}
+
 const struct fp_scene fp_scenes_fragment[] = {
   {"fig2_7a_grid", "Book Figure 2.7a: the 30x30 red sample grid, opaque, on black", "GL_LINES,depth test",
    256, 256, 24, draw_fig2_7a},
@@ -505,5 +632,15 @@ const struct fp_scene fp_scenes_fragment[] = {
    "glClipPlane,GL_CLIP_PLANE0,GL_CLIP_PLANE3,GL_CLIP_PLANE0 + 7", 256, 256, 24, draw_user_clip_planes},
   {"line_stipple", "Stippled GL_LINES, strip and loop, repeat factors 1-4, widths 1 and 3",
    "glLineStipple,GL_LINE_STIPPLE,glLineWidth", 256, 256, 0, draw_line_stipple},
+  {"pixel_rectangles", "glDrawPixels formats and zooms, pixel transfer, glBitmap text, glCopyPixels",
+   "glRasterPos,glWindowPos,glDrawPixels,glPixelZoom,glPixelTransfer,glBitmap,glCopyPixels", 256, 256, 0,
+   draw_pixel_rectangles},
+  {"smooth_lines", "Blended GL_LINE_SMOOTH lines of widths 1-6 and a smooth line strip",
+   "GL_LINE_SMOOTH,glLineWidth,blending", 256, 256, 24, draw_smooth_lines},
+  {"wide_smooth_points", "Aliased and GL_POINT_SMOOTH points of sizes 1 to 24",
+   "glPointSize,GL_POINT_SMOOTH", 256, 256, 0, draw_wide_smooth_points},
+  {"point_parameters", "Distance-attenuated points with GL_POINT_SIZE_MIN/MAX over the plot's samples",
+   "glPointParameterfv,GL_POINT_DISTANCE_ATTENUATION,GL_POINT_SIZE_MIN,GL_POINT_SIZE_MAX", 256, 256, 24,
+   draw_point_parameters},
   {NULL, NULL, NULL, 0, 0, 0, NULL},
 };

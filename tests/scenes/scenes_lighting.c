@@ -122,15 +122,16 @@ static void draw_fig2_5_gouraud(int w, int h) { draw_book_figure(w, h, 30, 1); }
 /* ---------------------------------------------------------------------------------------------- */
 /* Shared geometry. */
 
-/* A lat-long sphere of radius r at (cx, cy, cz), unit normals, triangle strips. (Triangle strips
- * rather than quad strips: the two pick different diagonals, and the lighting scenes should not
- * depend on the quad-strip decomposition, which scenes of their own cover.) */
+/* A lat-long sphere of radius r at (cx, cy, cz), unit normals, triangle strips (or quad strips, whose
+ * diagonals differ; light_quad_strips covers those). */
+static GLenum g_sphere_mode = GL_TRIANGLE_STRIP; /* light_quad_strips switches to GL_QUAD_STRIP */
+
 static void sphere(float cx, float cy, float cz, float r, int slices, int stacks) {
   const float pi = 3.14159265358979f;
   for (int j = 0; j < stacks; ++j) {
     const float t0 = pi * (float)j / (float)stacks - 0.5f * pi;
     const float t1 = pi * (float)(j + 1) / (float)stacks - 0.5f * pi;
-    glBegin(GL_TRIANGLE_STRIP);
+    glBegin(g_sphere_mode);
     for (int i = 0; i <= slices; ++i) {
       const float a = 2.0f * pi * (float)i / (float)slices;
       const float n1[3] = {cosf(t1) * cosf(a), sinf(t1), cosf(t1) * sinf(a)};
@@ -346,6 +347,50 @@ static void draw_separate_specular(int w, int h) {
   sphere(0.7f, 0.0f, 0.0f, 0.6f, 28, 18);
 }
 
+/* Separate specular on a textured sphere (GL_MODULATE with a luminance checkerboard): with the
+ * secondary colour the highlight is added after texturing and stays white over dark squares (left);
+ * with a single colour it is modulated by the texture (right). */
+static void textured_sphere(float cx) {
+  const float pi = 3.14159265f;
+  for (int j = 0; j < 16; ++j) {
+    const float t0 = pi * (float)j / 16.0f - 0.5f * pi, t1 = pi * (float)(j + 1) / 16.0f - 0.5f * pi;
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i <= 24; ++i) {
+      const float a = 2.0f * pi * (float)i / 24.0f;
+      glNormal3f(cosf(t1) * cosf(a), sinf(t1), cosf(t1) * sinf(a));
+      glTexCoord2f((float)i / 12.0f, (float)(j + 1) / 8.0f);
+      glVertex3f(cx + 0.6f * cosf(t1) * cosf(a), 0.6f * sinf(t1), 0.6f * cosf(t1) * sinf(a));
+      glNormal3f(cosf(t0) * cosf(a), sinf(t0), cosf(t0) * sinf(a));
+      glTexCoord2f((float)i / 12.0f, (float)j / 8.0f);
+      glVertex3f(cx + 0.6f * cosf(t0) * cosf(a), 0.6f * sinf(t0), 0.6f * cosf(t0) * sinf(a));
+    }
+    glEnd();
+  }
+}
+
+static void draw_separate_specular_textured(int w, int h) {
+  perspective_camera(w, h, 0.0, 0.0, 4.0);
+  glEnable(GL_DEPTH_TEST);
+  unsigned char tex[8 * 8];
+  for (int i = 0; i < 64; ++i) tex[i] = ((i / 8 + i % 8) & 1) ? 255 : 60;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 8, 8, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, tex);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  glEnable(GL_TEXTURE_2D);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  light4(GL_LIGHT0, GL_POSITION, 0.5f, 0.7f, 1.0f, 0.0f);
+  material4(GL_FRONT, GL_DIFFUSE, 0.8f, 0.3f, 0.2f, 1.0f);
+  material4(GL_FRONT, GL_SPECULAR, 0.9f, 0.9f, 0.9f, 1.0f);
+  glMaterialf(GL_FRONT, GL_SHININESS, 30.0f);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+  textured_sphere(-0.7f);
+  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+  textured_sphere(0.7f);
+}
+
 /* A scaled modelview: unit-length normals become too long or short. Left: uniform scale with
  * GL_RESCALE_NORMAL; middle: non-uniform scale with GL_NORMALIZE; right: uniform scale, neither
  * (the too-long normals over-brighten, as the spec says they must). */
@@ -485,6 +530,24 @@ static void draw_lit_lines_points(int w, int h) {
   glEnd();
 }
 
+/* Lit spheres as GL_QUAD_STRIP (llvmpipe's quad diagonal matters: lit colours are far from
+ * bilinear across a quad), smooth and flat, with a positional light and a sharp highlight. */
+static void draw_quad_strips(int w, int h) {
+  perspective_camera(w, h, 0.0, 0.0, 4.0);
+  glEnable(GL_DEPTH_TEST);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  light4(GL_LIGHT0, GL_POSITION, -1.0f, 1.5f, 2.0f, 1.0f);
+  material4(GL_FRONT, GL_DIFFUSE, 0.7f, 0.5f, 0.2f, 1.0f);
+  material4(GL_FRONT, GL_SPECULAR, 1.0f, 1.0f, 1.0f, 1.0f);
+  glMaterialf(GL_FRONT, GL_SHININESS, 50.0f);
+  g_sphere_mode = GL_QUAD_STRIP;
+  sphere(-0.7f, 0.0f, 0.0f, 0.6f, 16, 10);
+  glShadeModel(GL_FLAT);
+  sphere(0.7f, 0.0f, 0.0f, 0.6f, 16, 10);
+  g_sphere_mode = GL_TRIANGLE_STRIP;
+}
+
 /* Everything at once, at random (fixed seed): 300 triangles with random positions and per-vertex
  * normals, three random lights (directional or positional, some spots, some attenuated), random
  * front and back materials, two-sided lighting, a local viewer and separate specular. */
@@ -569,6 +632,8 @@ const struct fp_scene fp_scenes_lighting[] = {
    "glColorMaterial,GL_COLOR_MATERIAL", 160, 160, 0, draw_colour_material},
   {"light_separate_specular", "Separate specular colour (left) against single colour (right)",
    "GL_SEPARATE_SPECULAR_COLOR,colour sum", 192, 128, 24, draw_separate_specular},
+  {"light_separate_specular_textured", "Separate specular added after GL_MODULATE texturing (left) vs single colour",
+   "GL_SEPARATE_SPECULAR_COLOR,colour sum,GL_TEXTURE_2D,GL_MODULATE", 192, 128, 24, draw_separate_specular_textured},
   {"light_normalize_rescale", "Scaled modelview: GL_RESCALE_NORMAL, GL_NORMALIZE, and neither",
    "GL_RESCALE_NORMAL,GL_NORMALIZE,glScale", 240, 120, 24, draw_normalize_rescale},
   {"light_per_vertex_material", "glMaterial between glBegin and glEnd, across vertex batches",
@@ -579,6 +644,8 @@ const struct fp_scene fp_scenes_lighting[] = {
    "GL_FLAT,lighting,emission,GL_LIGHT_MODEL_AMBIENT", 160, 160, 24, draw_flat_lit},
   {"light_lines_points", "Lit sphere, lines and points under a sheared modelview with GL_NORMALIZE",
    "lighting,GL_NORMALIZE,lines,points,inverse transpose", 192, 160, 24, draw_lit_lines_points},
+  {"light_quad_strips", "Lit spheres drawn as GL_QUAD_STRIP, smooth (left) and flat (right)",
+   "lighting,GL_QUAD_STRIP,quad diagonal,GL_FLAT,specular", 192, 128, 24, draw_quad_strips},
   {"light_random_soup", "300 random lit triangles: random lights, spots, attenuation, materials, two-sided",
    "lighting,random soup,two-sided,local viewer,separate specular,GL_NORMALIZE", 256, 256, 24, draw_random_lit},
   {NULL, NULL, NULL, 0, 0, 0, NULL},

@@ -748,3 +748,49 @@ TEST_CASE("lighting: errors and integer queries, as Mesa reports them") {
     CHECK(i[0] == GL_SPECULAR);
     CHECK(glGetError() == GL_NO_ERROR);
 }
+
+TEST_CASE("lighting: zero shininess, Mesa's two forms of the specular factor") {
+    // n.L > 0 but n.h < 0: a grazing light from +x, and a local viewer far out at -x below the
+    // surface's horizon as seen from the vertex. With shininess 0 the spec's factor is 0^0 = 1;
+    // Mesa gives 1 when every lit face has shininess 0 (its shortcut), and pow(max(n.h, 0), 0) = 0
+    // when the other face of a two-sided setup has a non-zero shininess. Both checked against Mesa.
+    fixpipe::test::OffscreenContext c(4, 4);
+    setup_light0(d4(1, 0, 0.1f, 0), d4(0, 0, 0, 1), d4(0, 0, 0, 1), d4(1, 1, 1, 1));
+    const GLfloat none[4] = {0, 0, 0, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    material4(GL_FRONT_AND_BACK, GL_SPECULAR, 0.5f, 0.5f, 0.5f, 1);
+    glMaterialf(GL_FRONT, GL_SHININESS, 0);
+    glMaterialf(GL_BACK, GL_SHININESS, 20);
+    CHECK(run_one({5, 0, 1, 1}, {0, 0, 1}).primary[0] == 0.5f);  // one-sided: the back does not count
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    CHECK(run_one({5, 0, 1, 1}, {0, 0, 1}).primary[0] == 0.0f);
+    glMaterialf(GL_BACK, GL_SHININESS, 0);
+    CHECK(run_one({5, 0, 1, 1}, {0, 0, 1}).primary[0] == 0.5f);
+}
+
+TEST_CASE("lighting: the setting commands compile into display lists, the queries do not") {
+    fixpipe::test::OffscreenContext c(4, 4);
+    GLfloat v[4] = {0.5f, 0.25f, 0.125f, 1.0f};
+    glNewList(1, GL_COMPILE);
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, v);
+    glLightf(GL_LIGHT1, GL_SPOT_CUTOFF, 45);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+    glColorMaterial(GL_BACK, GL_EMISSION);
+    glEndList();
+    v[0] = 0.9f;  // the list keeps its own copy of the array
+    GLfloat got[4];
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, got);
+    CHECK(got[0] == 0.8f);  // GL_COMPILE: not executed
+    glCallList(1);
+    glGetMaterialfv(GL_FRONT, GL_DIFFUSE, got);
+    CHECK(got[0] == 0.5f);
+    glGetLightfv(GL_LIGHT1, GL_SPOT_CUTOFF, got);
+    CHECK(got[0] == 45.0f);
+    GLint i = 0;
+    glGetIntegerv(GL_LIGHT_MODEL_TWO_SIDE, &i);
+    CHECK(i == 1);
+    glGetIntegerv(GL_COLOR_MATERIAL_FACE, &i);
+    CHECK(i == GL_BACK);
+    CHECK(glGetError() == GL_NO_ERROR);
+}

@@ -9,7 +9,8 @@ set(FIXPIPE_SCENE_SOURCES
   ${FIXPIPE_SCENES_DIR}/scene_list.c
   ${FIXPIPE_SCENES_DIR}/scenes_primitives.c
   ${FIXPIPE_SCENES_DIR}/scenes_pipeline.c
-  ${FIXPIPE_SCENES_DIR}/scenes_lighting.c)
+  ${FIXPIPE_SCENES_DIR}/scenes_lighting.c
+  ${FIXPIPE_SCENES_DIR}/scenes_legacy.c)
 
 # fixpipe-scenes: the suite on fixpipe (our include/GL headers, libfixpipe for GL, GLU and OSMesa).
 add_executable(fixpipe-scenes ${FIXPIPE_SCENE_SOURCES})

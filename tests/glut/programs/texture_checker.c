@@ -1,15 +1,16 @@
-/* The Red Book's checkerboard texture: a 64x64 procedural texture, GL_NEAREST, on two quads, one
- * of them in perspective, with GL_DECAL. */
+/* A procedural checkerboard texture (32x32 texels, 4-texel squares, tinted), GL_NEAREST with
+ * GL_REPEAT, on a square facing the viewer and a second one turned away in perspective, GL_DECAL,
+ * flat shading: the classic texture-mapping first program. */
 #include <GL/glut.h>
 
-#define W 64
+#define W 32
 static GLubyte image[W][W][4];
 
 static void init(void) {
   for (int i = 0; i < W; ++i)
     for (int j = 0; j < W; ++j) {
-      GLubyte c = (GLubyte)((((i & 0x8) == 0) ^ ((j & 0x8) == 0)) * 255);
-      image[i][j][0] = c; image[i][j][1] = c; image[i][j][2] = c; image[i][j][3] = 255;
+      GLubyte c = (GLubyte)((((i & 0x4) == 0) ^ ((j & 0x4) == 0)) * 255);
+      image[i][j][0] = c; image[i][j][1] = (GLubyte)(c / 2 + 40); image[i][j][2] = (GLubyte)(255 - c / 3); image[i][j][3] = 255;
     }
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glShadeModel(GL_FLAT);
@@ -27,14 +28,14 @@ static void display(void) {
   glEnable(GL_TEXTURE_2D);
   glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
   glBegin(GL_QUADS);
-  glTexCoord2f(0.0f, 0.0f); glVertex3f(-2.0f, -1.0f, 0.0f);
-  glTexCoord2f(0.0f, 1.0f); glVertex3f(-2.0f, 1.0f, 0.0f);
-  glTexCoord2f(1.0f, 1.0f); glVertex3f(0.0f, 1.0f, 0.0f);
-  glTexCoord2f(1.0f, 0.0f); glVertex3f(0.0f, -1.0f, 0.0f);
-  glTexCoord2f(0.0f, 0.0f); glVertex3f(1.0f, -1.0f, 0.0f);
-  glTexCoord2f(0.0f, 1.0f); glVertex3f(1.0f, 1.0f, 0.0f);
-  glTexCoord2f(1.0f, 1.0f); glVertex3f(2.41421f, 1.0f, -1.41421f);
-  glTexCoord2f(1.0f, 0.0f); glVertex3f(2.41421f, -1.0f, -1.41421f);
+  glTexCoord2f(0.0f, 0.0f); glVertex3f(-2.1f, -1.1f, 0.0f);
+  glTexCoord2f(0.0f, 1.5f); glVertex3f(-2.1f, 0.9f, 0.0f);
+  glTexCoord2f(1.5f, 1.5f); glVertex3f(-0.1f, 0.9f, 0.0f);
+  glTexCoord2f(1.5f, 0.0f); glVertex3f(-0.1f, -1.1f, 0.0f);
+  glTexCoord2f(0.0f, 0.0f); glVertex3f(0.8f, -1.0f, 0.0f);
+  glTexCoord2f(0.0f, 2.0f); glVertex3f(0.8f, 1.0f, 0.0f);
+  glTexCoord2f(2.0f, 2.0f); glVertex3f(2.2f, 1.0f, -1.6f);
+  glTexCoord2f(2.0f, 0.0f); glVertex3f(2.2f, -1.0f, -1.6f);
   glEnd();
   glDisable(GL_TEXTURE_2D);
   glutSwapBuffers();
@@ -44,16 +45,16 @@ static void reshape(int w, int h) {
   glViewport(0, 0, (GLsizei)w, (GLsizei)h);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  gluPerspective(60.0, (GLfloat)w / (GLfloat)h, 1.0, 30.0);
+  gluPerspective(55.0, (GLfloat)w / (GLfloat)h, 1.0, 30.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
-  glTranslatef(0.0f, 0.0f, -3.6f);
+  glTranslatef(0.0f, 0.0f, -3.9f);
 }
 
 int main(int argc, char **argv) {
   glutInit(&argc, argv);
   glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH);
-  glutInitWindowSize(250, 250);
+  glutInitWindowSize(256, 200);
   glutCreateWindow(argv[0]);
   init();
   glutDisplayFunc(display);

@@ -1,0 +1,111 @@
+// Display lists: compiled commands replay to the same pixels and state as immediate execution;
+// COMPILE does not execute, COMPILE_AND_EXECUTE does; nesting, glCallLists types, errors.
+#include <GL/gl.h>
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace {
+
+void scene() {
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glRotatef(20, 0, 0, 1);
+    glScalef(0.8f, 0.8f, 1);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0, 0);
+    glVertex2f(-1, -1);
+    glColor3ub(0, 255, 0);
+    glVertex2f(1, -1);
+    glColor3f(0, 0, 1);
+    glVertex2f(0, 1);
+    glEnd();
+    glPopMatrix();
+    glRectf(0.5f, 0.5f, 0.9f, 0.9f);
+}
+
+}  // namespace
+
+TEST_CASE("display lists: a compiled list replays to the same image; GL_COMPILE does not execute") {
+    fixpipe::test::OffscreenContext direct(48, 48, 0), listed(48, 48, 0);
+    OSMesaMakeCurrent(direct.ctx, direct.pixels.data(), GL_UNSIGNED_BYTE, 48, 48);
+    scene();
+    OSMesaMakeCurrent(listed.ctx, listed.pixels.data(), GL_UNSIGNED_BYTE, 48, 48);
+    const GLuint list = glGenLists(1);
+    REQUIRE(list != 0);
+    CHECK(glIsList(list) == GL_TRUE);
+    glNewList(list, GL_COMPILE);
+    GLint v = 0;
+    glGetIntegerv(GL_LIST_INDEX, &v);
+    CHECK(v == static_cast<GLint>(list));
+    glGetIntegerv(GL_LIST_MODE, &v);
+    CHECK(v == GL_COMPILE);
+    scene();
+    glEndList();
+    for (std::uint8_t b : listed.pixels) REQUIRE(b == 0);  // nothing drawn while compiling
+    GLint depth = 0;
+    glGetIntegerv(GL_MODELVIEW_STACK_DEPTH, &depth);
+    CHECK(depth == 1);
+    glCallList(list);
+    CHECK(listed.pixels == direct.pixels);
+    CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE("display lists: COMPILE_AND_EXECUTE, nesting, glCallLists with a base") {
+    fixpipe::test::OffscreenContext c(16, 16, 0);
+    const GLuint base = glGenLists(3);
+    glNewList(base, GL_COMPILE_AND_EXECUTE);
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEndList();
+    CHECK(c.at(0, 0)[0] == 255);  // executed while compiling
+    glNewList(base + 1, GL_COMPILE);
+    glClearColor(0, 1, 0, 1);
+    glEndList();
+    glNewList(base + 2, GL_COMPILE);  // nested call: the list refers to base+1 by name
+    glCallList(base + 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEndList();
+    glCallList(base + 2);
+    CHECK(c.at(0, 0)[1] == 255);
+    CHECK(c.at(0, 0)[0] == 0);
+    // glCallLists adds the list base to each name.
+    glListBase(base);
+    const GLubyte names[] = {0};
+    glCallLists(1, GL_UNSIGNED_BYTE, names);
+    CHECK(c.at(0, 0)[0] == 255);
+    const GLubyte two[] = {0, 2};  // GL_2_BYTES: (0 * 256 + 2)
+    glCallLists(1, GL_2_BYTES, two);
+    CHECK(c.at(0, 0)[1] == 255);
+    // A list that calls itself stops at the nesting limit instead of recursing forever.
+    glListBase(0);
+    const GLuint self = glGenLists(1);
+    glNewList(self, GL_COMPILE);
+    glCallList(self);
+    glEndList();
+    glCallList(self);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glDeleteLists(base, 3);
+    CHECK(glIsList(base) == GL_FALSE);
+}
+
+TEST_CASE("display lists: errors") {
+    fixpipe::test::OffscreenContext c(8, 8, 0);
+    glNewList(0, GL_COMPILE);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glNewList(1, GL_FLOAT);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    glEndList();
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glNewList(1, GL_COMPILE);
+    glNewList(2, GL_COMPILE);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glEndList();
+    CHECK(glGenLists(-1) == 0u);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glCallLists(1, GL_DOUBLE, nullptr);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+}
