@@ -119,24 +119,34 @@ void carry_over(PrimitiveMode mode, VertexBatch& batch, VertexBatch& next, std::
     for (std::size_t i = flush_count; i < n; ++i) next.push_back(batch[i]);
 }
 
-void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
-    if (batch.empty() || ctx.framebuffer.width() == 0) return;
+// The vertex stage's per-batch state: matrices, lighting (decoded once into `lighting`), texture
+// coordinate generation and the fog-coordinate source.
+VertexStageState vertex_stage_state(Context& ctx, LightingSetup& lighting) {
     VertexStageState vs;
     vs.modelview = ctx.modelview.top();
     vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
-    // Lighting (vertex/lighting.hpp): decoded once per batch.
-    static thread_local LightingSetup lighting;
+    vs.fog_from_coordinate = ctx.fragment_ops.fog.source == FogSource::FogCoordinate;
     if (ctx.lighting_enabled) {
         prepare_lighting(ctx.lighting, ctx.modelview.top(), ctx.normalize, ctx.rescale_normal, ctx.color_material_enabled,
                          lighting);
         vs.lighting = &lighting;
     }
-    static thread_local std::vector<PipelineVertex> processed;
     vs.texcoords = prepare_texcoords(ctx);  // texgen and texture matrices of the textured units
-    run_vertex_stage(vs, batch, processed);
+    return vs;
+}
+
+void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
+    if (batch.empty() || ctx.framebuffer.width() == 0) return;
+    static thread_local LightingSetup lighting;
+    static thread_local std::vector<PipelineVertex> processed;
+    run_vertex_stage(vertex_stage_state(ctx, lighting), batch, processed);
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);
+    if (ctx.select_feedback.mode != RenderMode::Render) {
+        ctx.select_feedback.framebuffer_height = ctx.framebuffer.height();
+        ps.select_feedback = &ctx.select_feedback;
+    }
     assemble_and_draw(ps, mode, processed);
 }
 
@@ -147,18 +157,9 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
 PrimitiveState pixel_primitive_state(Context& ctx) { return primitive_state(ctx); }
 
 PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv) {
-    VertexStageState vs;
-    vs.modelview = ctx.modelview.top();
-    vs.modelview_projection = multiply(ctx.projection.top(), ctx.modelview.top());
-    static thread_local LightingSetup lighting;
-    if (ctx.lighting_enabled) {
-        prepare_lighting(ctx.lighting, ctx.modelview.top(), ctx.normalize, ctx.rescale_normal, ctx.color_material_enabled,
-                         lighting);
-        vs.lighting = &lighting;
-    }
-    vs.texcoords = prepare_texcoords(ctx);
+    LightingSetup lighting;
     std::vector<PipelineVertex> out;
-    run_vertex_stage(vs, VertexBatch{sv}, out);
+    run_vertex_stage(vertex_stage_state(ctx, lighting), VertexBatch{sv}, out);
     return out[0];
 }
 

@@ -87,6 +87,8 @@ bool query_client_arrays(Context& c, GLenum pname, StateValue& out) {
         case GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING: return array(tex, 4);
         case GL_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.array_buffer}); return true;
         case GL_ELEMENT_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.element_array_buffer}); return true;
+        case GL_RENDER_MODE: out.set_ints({c.select_feedback.mode == RenderMode::Select ? GL_SELECT : c.select_feedback.mode == RenderMode::Feedback ? GL_FEEDBACK : GL_RENDER}); return true;
+        case GL_NAME_STACK_DEPTH: out.set_ints({c.select_feedback.name_depth}); return true;
         case GL_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.server.size())}); return true;
         case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.client.size())}); return true;
         // Display lists (table 6.31).
@@ -288,7 +290,8 @@ bool query(Context& c, GLenum pname, StateValue& out) {
 // Spec conversion of a floating-point colour-like value to a signed integer: the linear map of
 // [-1, 1] onto the full integer range.
 GLint normalized_to_int(double f) {
-    const double v = ((4294967295.0 * f) - 1.0) / 2.0;
+    // Mesa's mapping, trunc(f * (2^31 - 1)): 0 stays 0 and 1 is the largest integer.
+    const double v = std::trunc(2147483647.0 * f);
     if (v >= 2147483647.0) return 2147483647;
     if (v <= -2147483648.0) return -2147483647 - 1;
     return static_cast<GLint>(std::llround(v));
@@ -330,7 +333,15 @@ GLAPI const GLubyte* GLAPIENTRY glGetString(GLenum name) {
         case GL_VENDOR: s = "fixpipe"; break;
         case GL_RENDERER: s = "fixpipe software rasterizer"; break;
         case GL_VERSION: s = "1.5 fixpipe " FIXPIPE_VERSION_STRING; break;
-        case GL_EXTENSIONS: s = "GL_ARB_transpose_matrix GL_EXT_bgra"; break;
+        // Only what fixpipe implements.
+        case GL_EXTENSIONS:
+            s = "GL_ARB_multitexture GL_ARB_texture_border_clamp GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+                "GL_ARB_texture_env_crossbar GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix "
+                "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate "
+                "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord "
+                "GL_EXT_multi_draw_arrays GL_EXT_separate_specular_color GL_EXT_stencil_wrap GL_EXT_texture_env_add GL_EXT_texture_env_combine "
+                "GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp";
+            break;
         default: error(ctx, GL_INVALID_ENUM); return nullptr;
     }
     return reinterpret_cast<const GLubyte*>(s);

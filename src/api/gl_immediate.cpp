@@ -41,6 +41,7 @@ void emit_vertex(float x, float y, float z, float w) {
     const CurrentAttributes& cur = ctx->current;
     im.batch.push_back(SubmittedVertex{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag});
     im.batch.back().material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
+    im.batch.back().fog_coord = ctx->fragment_ops.current_fog_coord;
     if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
 }
 

@@ -224,7 +224,6 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
         const bool lod = sampler_needs_lod(u.sampler);
         int quad_x = -1;
         QuadLod q;
-        const float fy = static_cast<float>(span.row);
         const float qy = static_cast<float>(span.row & ~1);
         for (std::uint64_t m = mask; m; m &= m - 1) {
             const int i = std::countr_zero(m);
@@ -233,7 +232,10 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
             if (lod && ((span.x + i) & ~1) != quad_x) {
                 quad_x = (span.x + i) & ~1;
                 float rho2 = 0.0f;
-                if (span.planes) {
+                // Constant coordinates (planes without slope: flat or unchanging values) have no
+                // derivatives; otherwise difference the quad's pixels.
+                auto flat_plane = [&](int k) { return span.planes[k].dadx == 0.0f && span.planes[k].dady == 0.0f; };
+                if (span.planes && !(flat_plane(slot) && flat_plane(slot + 1) && flat_plane(slot + 3))) {
                     const float qx = static_cast<float>(quad_x);
                     const Coord tl = coord_at(span, slot, qx, qy), tr = coord_at(span, slot, qx + 1.0f, qy),
                                 bl = coord_at(span, slot, qx, qy + 1.0f);
@@ -241,7 +243,6 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
                 }
                 q = select_lod(u.sampler, rho2);
             }
-            (void)fy;
             sample_texture(u.sampler, sc, tc, q, texel[k][i]);
         }
     }

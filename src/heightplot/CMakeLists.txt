@@ -5,10 +5,17 @@
 #   heightplot-mesa   the same sources linked to Mesa's libOSMesa and libGLU instead, for
 #                     comparisons; built when CMake finds libOSMesa, never installed
 find_package(CLI11 CONFIG REQUIRED)
+pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
-add_library(heightplot_core STATIC dataset.cpp sampler.cpp camera.cpp options.cpp png_writer.cpp)
-target_include_directories(heightplot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(heightplot_core PRIVATE fixpipe_stb CLI11::CLI11)
+# The public API header, alone in a folder of its own: adding all of include/ would put fixpipe's
+# GL/glu.h and GL/osmesa.h in front of Mesa's for heightplot-mesa.
+configure_file(${PROJECT_SOURCE_DIR}/include/fixpipe/heightplot.hpp
+               ${CMAKE_CURRENT_BINARY_DIR}/api/fixpipe/heightplot.hpp COPYONLY)
+
+add_library(heightplot_core STATIC dataset.cpp sampler.cpp normals.cpp colormap.cpp camera.cpp options.cpp
+                                   png_writer.cpp loaders.cpp job.cpp)
+target_include_directories(heightplot_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/api)
+target_link_libraries(heightplot_core PRIVATE fixpipe_stb CLI11::CLI11 PkgConfig::MUPARSER)
 
 set(HEIGHTPLOT_GL_SOURCES main.cpp draw.cpp offscreen.cpp)
 
@@ -34,6 +41,8 @@ endif()
 if(FIXPIPE_BUILD_TESTS)
   add_executable(heightplot-png-probe tests/png_probe.cpp)
   target_link_libraries(heightplot-png-probe PRIVATE fixpipe_stb)
+  add_executable(heightplot-png-compare tests/png_compare.cpp)
+  target_link_libraries(heightplot-png-compare PRIVATE fixpipe_stb)
   find_package(doctest REQUIRED)
   add_executable(heightplot-unit-tests tests/heightplot_unit.cpp)
   target_link_libraries(heightplot-unit-tests PRIVATE heightplot_core fixpipe_stb doctest::doctest)
@@ -59,6 +68,20 @@ function(heightplot_add_cli_tests source_dir binary_dir)
   if(TARGET heightplot-mesa)
     set_tests_properties(heightplot-mesa.cli PROPERTIES
                          ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;GALLIUM_OVERRIDE_CPU_CAPS=sse4.1")
+    # Every figure of chapter 2, fixpipe against Mesa at the default tolerance (label "heightplot").
+    # A figure needing a GL feature fixpipe does not have yet goes in HEIGHTPLOT_DISABLED_FIGURES, with
+    # the reason in a comment; its test stays registered, DISABLED.
+    set(HEIGHTPLOT_DISABLED_FIGURES "")
+    foreach(figure 2.1 2.2 2.3a 2.3b 2.5 2.6 2.7a 2.7b 2.7c 2.8 2.11)
+      add_test(NAME heightplot.figure-${figure}
+               COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:heightplot> -DMESA=$<TARGET_FILE:heightplot-mesa>
+                       -DCOMPARE=$<TARGET_FILE:heightplot-png-compare> -DFIGURE=${figure}
+                       -DWORK=${binary_dir}/figure-test-${figure} -P ${source_dir}/tests/figures_test.cmake)
+      set_tests_properties(heightplot.figure-${figure} PROPERTIES LABELS "heightplot")
+      if(figure IN_LIST HEIGHTPLOT_DISABLED_FIGURES)
+        set_tests_properties(heightplot.figure-${figure} PROPERTIES DISABLED TRUE)
+      endif()
+    endforeach()
   endif()
 endfunction()
 

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace heightplot {
+namespace fixpipe::heightplot {
 
 OffscreenContext::OffscreenContext(int width, int height)
     : width_(width), height_(height),
@@ -44,4 +44,4 @@ Image OffscreenContext::finish_and_read() {
     return image;
 }
 
-} // namespace heightplot
+} // namespace fixpipe::heightplot

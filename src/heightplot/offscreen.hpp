@@ -1,14 +1,14 @@
 // An OSMesa off-screen RGBA context with a 24-bit depth buffer, rendering into memory we own.
 #pragma once
 
-#include "image.hpp"
+#include <fixpipe/heightplot.hpp>
 
 #include <cstdint>
 #include <vector>
 
 typedef struct osmesa_context *OSMesaContext;
 
-namespace heightplot {
+namespace fixpipe::heightplot {
 
 class OffscreenContext {
 public:
@@ -31,4 +31,4 @@ private:
     OSMesaContext context_ = nullptr;
 };
 
-} // namespace heightplot
+} // namespace fixpipe::heightplot

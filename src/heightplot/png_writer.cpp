@@ -14,7 +14,7 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
 
-namespace heightplot {
+namespace fixpipe::heightplot {
 namespace {
 
 void append_bytes(void *context, void *data, int size) {
@@ -49,18 +49,21 @@ int create_temporary(const std::string &path, std::string &tmp_path) {
 
 } // namespace
 
-void write_png_atomically(const Image &image, const std::string &path) {
+void write_png_atomically(const Image &image, const std::string &path, bool keep_alpha) {
     if (image.width <= 0 || image.height <= 0 ||
         image.rgba.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
         throw std::runtime_error(path + ": internal error: inconsistent image size");
 
-    std::vector<unsigned char> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
-    for (std::size_t p = 0, n = rgb.size() / 3; p < n; ++p)
-        for (std::size_t c = 0; c < 3; ++c)
-            rgb[p * 3 + c] = image.rgba[p * 4 + c];
+    const int channels = keep_alpha ? 4 : 3;
+    std::vector<unsigned char> rgb(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) *
+                                   static_cast<std::size_t>(channels));
+    for (std::size_t p = 0, n = rgb.size() / channels; p < n; ++p)
+        for (std::size_t c = 0; c < static_cast<std::size_t>(channels); ++c)
+            rgb[p * channels + c] = image.rgba[p * 4 + c];
 
     std::vector<unsigned char> png;
-    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, rgb.data(), image.width * 3))
+    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, channels, rgb.data(),
+                                image.width * channels))
         throw std::runtime_error(path + ": PNG encoding failed");
 
     std::string tmp_path;
@@ -95,4 +98,4 @@ void write_png_atomically(const Image &image, const std::string &path) {
     }
 }
 
-} // namespace heightplot
+} // namespace fixpipe::heightplot

@@ -3,14 +3,14 @@
 // temporary file is removed and the destination is left as it was. GL-free.
 #pragma once
 
-#include "image.hpp"
+#include <fixpipe/heightplot.hpp>
 
 #include <string>
 
-namespace heightplot {
+namespace fixpipe::heightplot {
 
 // Writes the RGB channels of image (the alpha channel is dropped, so the background is opaque as in
-// the book's figures). Throws std::runtime_error with a message naming the file.
-void write_png_atomically(const Image &image, const std::string &path);
+// the book's figures), or all four with keep_alpha. Throws std::runtime_error with a message naming the file.
+void write_png_atomically(const Image &image, const std::string &path, bool keep_alpha = false);
 
-} // namespace heightplot
+} // namespace fixpipe::heightplot

@@ -100,7 +100,7 @@ public:
         if (psz.attenuated || psz.min > 1.0f || psz.max < psz.size) opt.size = psz.derived(v.eye[2]);
         opt.flat = s_.flat_shading;
         opt.constant_slots = s_.constant_slots;
-        raster::rasterize_point(v, s_.clip_rect, opt, sink_);
+        draw_point(v, opt);
     }
 
 private:
@@ -157,10 +157,15 @@ private:
             po.smooth = s_.frag_ops.point_smooth;  // issue 6
             po.flat = flat != nullptr;
             po.constant_slots = s_.constant_slots;
-            if (draw_ca) raster::rasterize_point(flat_copy(off_v[2], flat), s_.clip_rect, po, sink_);
-            if (draw_ab) raster::rasterize_point(flat_copy(off_v[0], flat), s_.clip_rect, po, sink_);
-            if (draw_bc) raster::rasterize_point(flat_copy(off_v[1], flat), s_.clip_rect, po, sink_);
+            if (draw_ca) draw_point(flat_copy(off_v[2], flat), po);
+            if (draw_ab) draw_point(flat_copy(off_v[0], flat), po);
+            if (draw_bc) draw_point(flat_copy(off_v[1], flat), po);
         }
+    }
+
+    void draw_point(const PipelineVertex& v, const raster::PointOptions& opt) {
+        if (s_.select_feedback) return s_.select_feedback->point(v);  // GL_SELECT / GL_FEEDBACK
+        raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
 
     // A line in window coordinates, cut into dashes when line stipple is on (issue 6).
@@ -173,6 +178,7 @@ private:
                              [&](const PipelineVertex& p, const PipelineVertex& q) { one_line(p, q, opt); });
     }
     void one_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
+        if (s_.select_feedback) return s_.select_feedback->line(a, b, false);  // GL_SELECT / GL_FEEDBACK
         if (s_.frag_ops.line_smooth) raster::rasterize_smooth_line(a, b, s_.clip_rect, opt, sink_);  // GL_LINE_SMOOTH
         else raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
     }
@@ -180,6 +186,12 @@ private:
     // A filled triangle, with polygon offset and polygon stipple when enabled (issue 6).
     void fill_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
                        const raster::TriangleOptions& opt) {
+        if (s_.select_feedback) {  // GL_SELECT / GL_FEEDBACK: report what survives culling
+            bool front = true;
+            if (raster::triangle_facing(raster::snap_triangle(a, b, c).area, opt, front))
+                s_.select_feedback->triangle(a, b, c);
+            return;
+        }
         const PrimitiveOpsConfig& ops = s_.frag_ops;
         if (!ops.offset.fill && !ops.polygon_stipple) {
             raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);

@@ -8,6 +8,7 @@
 
 #include "fragment/fragment_ops.hpp"
 #include "primitive/primitive_ops.hpp"
+#include "primitive/select_feedback.hpp"
 #include "primitive/viewport.hpp"
 #include "raster/raster_common.hpp"
 #include "raster/triangle.hpp"
@@ -22,6 +23,8 @@ struct PrimitiveState {
     raster::PixelRect clip_rect;
     VaryingSet varyings;  // the slots the batch's state needs interpolated
     std::uint32_t constant_slots = 0;  // slots whose value is the same for the whole batch
+    // GL_SELECT / GL_FEEDBACK render modes: primitives are reported here instead of rasterized.
+    SelectFeedbackState* select_feedback = nullptr;
     bool flat_shading = false;
     bool two_sided = false;  // two-sided lighting: back faces use PipelineVertex::back_color
     bool front_face_ccw = true;

@@ -12,6 +12,7 @@
 #include "state/client_state.hpp"
 #include "state/display_lists.hpp"
 #include "state/evaluator_state.hpp"
+#include "primitive/select_feedback.hpp"
 #include "state/fragment_state.hpp"
 #include "state/gl_types.hpp"
 #include "state/lighting_state.hpp"
@@ -167,7 +168,7 @@ struct Context {
     PixelStoreState pack, unpack;
 
     // State a later feature will use, recorded now so glEnable/glIsEnabled round-trip.
-    bool lighting_enabled = false, texture_2d_enabled = false, texture_1d_enabled = false, blend_enabled = false,
+    bool lighting_enabled = false, blend_enabled = false,
          alpha_test_enabled = false, stencil_test_enabled = false, fog_enabled = false, color_material_enabled = false,
          polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
     // Lights, materials, light model, colour material (state/lighting_state.hpp); the GL_LIGHTING and
@@ -188,6 +189,8 @@ struct Context {
     AttribStacks attrib;
     // Evaluator maps, grids and enables (state/evaluator_state.hpp).
     EvaluatorState eval;
+    // Render mode, selection name stack and hits, feedback buffer (primitive/select_feedback.hpp).
+    SelectFeedbackState select_feedback;
 
     // Drawing surface.
     ColorFormat color_format;

@@ -62,8 +62,9 @@ void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std:
         // Units that texture this batch: texgen, then the unit's texture matrix (vertex/texgen.cpp).
         if (state.texcoords) compute_texcoords(*state.texcoords, s, v.eye, v);
 
-        // Fog coordinate (section 3.10): the eye-space distance approximation |z_eye|.
-        v.varying[kVaryingFog] = std::fabs(v.eye[2]);
+        // Fog coordinate (section 3.10): glFogCoord's value, or the eye-space distance
+        // approximation |z_eye|.
+        v.varying[kVaryingFog] = state.fog_from_coordinate ? s.fog_coord : std::fabs(v.eye[2]);
     }
 }
 

@@ -12,6 +12,7 @@
 namespace fixpipe {
 
 struct VertexStageState {
+    bool fog_from_coordinate = false;  // GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE
     Matrix modelview;
     Matrix modelview_projection;  // projection * modelview, computed once per batch
     const LightingSetup* lighting = nullptr;  // GL_LIGHTING on: the batch's lighting (vertex/lighting.hpp)

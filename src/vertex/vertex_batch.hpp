@@ -17,6 +17,7 @@ struct SubmittedVertex {
     std::array<float, 3> normal;
     std::array<std::array<float, 4>, limits::kTextureUnits> texcoord;
     bool edge_flag;
+    float fog_coord = 0.0f;  // glFogCoord's current value at this vertex
     // Index into LightingState::vertex_materials when glMaterial was called inside glBegin/glEnd.
     std::uint32_t material = 0;
 };

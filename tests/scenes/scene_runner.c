@@ -7,7 +7,7 @@
  *   scene_runner --scene NAME --out DIR  render one scene to DIR/NAME.png
  *   scene_runner --all --out DIR         render every scene
  *
- * Every scene gets a fresh context (OSMesaCreateContextExt(OSMESA_RGBA, depth bits, 0, 0)) and a
+ * Every scene gets a fresh context (OSMesaCreateContextExt(OSMESA_RGBA, depth bits, stencil bits, 0)) and a
  * colour buffer cleared to (0, 0, 0, 0) before it draws (see scenes.h for the alpha convention).
  * The PNG is RGBA with its top row at the top of the image (the Y_UP buffer is flipped), written to
  * a temporary name and renamed, so a failed run leaves no partial file.
@@ -40,7 +40,7 @@ static void usage(FILE *f) {
 
 static int render(const struct fp_scene *s, const char *dir) {
   const int w = s->width, h = s->height;
-  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, s->depth_bits, 0, 0, NULL);
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, s->depth_bits, s->stencil_bits, 0, NULL);
   if (!ctx) {
     fprintf(stderr, "scene %s: OSMesaCreateContextExt(OSMESA_RGBA, %d, 0, 0) failed\n", s->name, s->depth_bits);
     return 1;

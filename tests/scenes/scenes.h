@@ -20,6 +20,7 @@ struct fp_scene {
   int width, height;       /* colour buffer size in pixels */
   int depth_bits;          /* passed to OSMesaCreateContextExt (0: no depth buffer) */
   void (*draw)(int width, int height);
+  int stencil_bits;        /* passed to OSMesaCreateContextExt (0 unless the scene needs a stencil buffer) */
 };
 
 /* All scenes, in report order: index 0 .. fp_scene_count()-1. */

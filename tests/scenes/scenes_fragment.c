@@ -5,8 +5,7 @@
  *
  * Alpha convention (scenes.h): blended pixels keep a non-zero alpha (source alphas are >= 0.25 and
  * backgrounds are drawn or cleared with alpha 1), except where a scene says otherwise. The stencil
- * scenes need 8 stencil bits: the runner must create their contexts with them (see
- * docs/fragment-operations.md); without a stencil buffer GL makes the stencil test pass. */
+ * scenes need 8 stencil bits: their table entries ask the runner for them; without a stencil buffer GL makes the stencil test pass. */
 #define GL_GLEXT_PROTOTYPES
 #include "scenes.h"
 
@@ -619,9 +618,9 @@ const struct fp_scene fp_scenes_fragment[] = {
   {"fog_exp", "Coloured plot and grid with GL_EXP fog", "GL_FOG,GL_EXP", 256, 256, 24, draw_fog_exp},
   {"fog_exp2", "Coloured plot and grid with GL_EXP2 fog", "GL_FOG,GL_EXP2", 256, 256, 24, draw_fog_exp2},
   {"stencil_mask", "Plot inside a stencilled disc, grid outside (needs 8 stencil bits)",
-   "GL_STENCIL_TEST,glStencilFunc,glStencilOp,glClearStencil", 256, 256, 24, draw_stencil_mask},
+   "GL_STENCIL_TEST,glStencilFunc,glStencilOp,glClearStencil", 256, 256, 24, draw_stencil_mask, 8},
   {"stencil_ops_separate", "Overlap counts with INCR / DECR_WRAP by facing (needs 8 stencil bits)",
-   "glStencilOpSeparate,GL_INCR,GL_DECR_WRAP", 256, 256, 24, draw_stencil_ops},
+   "glStencilOpSeparate,GL_INCR,GL_DECR_WRAP", 256, 256, 24, draw_stencil_ops, 8},
   {"polygon_offset", "Hidden-line plot: offset fill under its wireframe, offset lines over a fill",
    "glPolygonOffset,GL_POLYGON_OFFSET_FILL,GL_POLYGON_OFFSET_LINE", 256, 256, 24, draw_polygon_offset},
   {"polygon_offset_point", "Polygon mode POINT offset towards the viewer over the filled plot",

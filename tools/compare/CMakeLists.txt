@@ -10,12 +10,16 @@ set(FIXPIPE_SCENE_SOURCES
   ${FIXPIPE_SCENES_DIR}/scenes_primitives.c
   ${FIXPIPE_SCENES_DIR}/scenes_pipeline.c
   ${FIXPIPE_SCENES_DIR}/scenes_lighting.c
-  ${FIXPIPE_SCENES_DIR}/scenes_legacy.c)
+  ${FIXPIPE_SCENES_DIR}/scenes_legacy.c
+  ${FIXPIPE_SCENES_DIR}/scenes_fragment.c
+  ${FIXPIPE_SCENES_DIR}/scenes_texture.c)
+# Scene tables leave trailing fields (stencil_bits) to their zero default on purpose.
+set_source_files_properties(${FIXPIPE_SCENE_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 
 # fixpipe-scenes: the suite on fixpipe (our include/GL headers, libfixpipe for GL, GLU and OSMesa).
 add_executable(fixpipe-scenes ${FIXPIPE_SCENE_SOURCES})
 target_link_libraries(fixpipe-scenes PRIVATE fixpipe fixpipe_stb m)
-target_compile_definitions(fixpipe-scenes PRIVATE _POSIX_C_SOURCE=200809L)
+target_compile_definitions(fixpipe-scenes PRIVATE _POSIX_C_SOURCE=200809L FIXPIPE_SCENES_FRAGMENT FIXPIPE_SCENES_TEXTURE)
 set_target_properties(fixpipe-scenes PROPERTIES INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
 
 # fixpipe-scenes-mesa: the same sources on Mesa, compiled against the system's GL/osmesa.h and GL/glu.h
@@ -26,7 +30,7 @@ if(OSMESA_FOUND)
   if(FIXPIPE_MESA_GLU_FOUND)
     add_executable(fixpipe-scenes-mesa ${FIXPIPE_SCENE_SOURCES})
     target_link_libraries(fixpipe-scenes-mesa PRIVATE PkgConfig::OSMESA PkgConfig::FIXPIPE_MESA_GLU fixpipe_stb m)
-    target_compile_definitions(fixpipe-scenes-mesa PRIVATE _POSIX_C_SOURCE=200809L)
+    target_compile_definitions(fixpipe-scenes-mesa PRIVATE _POSIX_C_SOURCE=200809L FIXPIPE_SCENES_FRAGMENT FIXPIPE_SCENES_TEXTURE)
     set(FIXPIPE_HAVE_MESA_SCENES ON)
   else()
     message(STATUS "Mesa GLU (pkg-config glu) not found: fixpipe-scenes-mesa is not built")
