@@ -1,3 +1,4 @@
+#include <array>
 // Entry points of the per-fragment operations and the rasterization state around them: blending,
 // alpha test, stencil, logic op, fog, polygon offset, line and polygon stipple, user clip planes.
 // Each validates its arguments (GL 1.5 chapter 4 errors) and records typed state
@@ -7,6 +8,7 @@
 #include <cstring>
 
 #include "api/api_support.hpp"
+#include "api/list_pixels.hpp"
 
 using namespace fixpipe;
 using fixpipe::api::context_outside_begin_end;
@@ -79,6 +81,7 @@ bool decode_stencil_face(GLenum face, unsigned& faces) {
 }
 
 void blend_func_separate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenum dst_alpha) {
+    FIXPIPE_COMPILE_INTO_LIST(blend_func_separate(src_rgb, dst_rgb, src_alpha, dst_alpha));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     BlendFactor f[4];
@@ -93,6 +96,7 @@ void blend_func_separate(GLenum src_rgb, GLenum dst_rgb, GLenum src_alpha, GLenu
 }
 
 void blend_equation_separate(GLenum rgb, GLenum alpha) {
+    FIXPIPE_COMPILE_INTO_LIST(blend_equation_separate(rgb, alpha));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     BlendEquation q[2];
@@ -102,6 +106,7 @@ void blend_equation_separate(GLenum rgb, GLenum alpha) {
 }
 
 void stencil_func(unsigned faces, GLenum func, GLint ref, GLuint mask) {
+    FIXPIPE_COMPILE_INTO_LIST(stencil_func(faces, func, ref, mask));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     CompareFunc f;
@@ -116,6 +121,7 @@ void stencil_func(unsigned faces, GLenum func, GLint ref, GLuint mask) {
 }
 
 void stencil_op(unsigned faces, GLenum fail, GLenum zfail, GLenum zpass) {
+    FIXPIPE_COMPILE_INTO_LIST(stencil_op(faces, fail, zfail, zpass));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     StencilOp o[3];
@@ -126,6 +132,7 @@ void stencil_op(unsigned faces, GLenum fail, GLenum zfail, GLenum zpass) {
 }
 
 void stencil_mask(unsigned faces, GLuint mask) {
+    FIXPIPE_COMPILE_INTO_LIST(stencil_mask(faces, mask));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (faces & 1u) ctx->fragment_ops.stencil.front.write_mask = mask;
@@ -134,6 +141,8 @@ void stencil_mask(unsigned faces, GLuint mask) {
 
 // glFog with one or more values; `count` values are available at v.
 void fog(GLenum pname, const float* v, int count) {
+    const std::array<float, 4> copy{v[0], count > 1 ? v[1] : 0.0f, count > 2 ? v[2] : 0.0f, count > 3 ? v[3] : 0.0f};
+    FIXPIPE_COMPILE_INTO_LIST(fog(pname, copy.data(), count));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     FogState& f = ctx->fragment_ops.fog;
@@ -182,10 +191,12 @@ GLAPI void APIENTRY glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GL
 GLAPI void GLAPIENTRY glBlendEquation(GLenum mode) { blend_equation_separate(mode, mode); }
 GLAPI void APIENTRY glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha) { blend_equation_separate(modeRGB, modeAlpha); }
 GLAPI void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+    FIXPIPE_COMPILE_INTO_LIST(glBlendColor(r, g, b, a));
     if (Context* ctx = context_outside_begin_end()) ctx->fragment_ops.blend.color = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
 }
 
 GLAPI void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref) {
+    FIXPIPE_COMPILE_INTO_LIST(glAlphaFunc(func, ref));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     CompareFunc f;
@@ -195,6 +206,7 @@ GLAPI void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref) {
 }
 
 GLAPI void GLAPIENTRY glLogicOp(GLenum opcode) {
+    FIXPIPE_COMPILE_INTO_LIST(glLogicOp(opcode));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (opcode < GL_CLEAR || opcode > GL_SET) return error(ctx, GL_INVALID_ENUM);
@@ -229,6 +241,7 @@ GLAPI void APIENTRY glStencilMaskSeparate(GLenum face, GLuint mask) {
     stencil_mask(faces, mask);
 }
 GLAPI void GLAPIENTRY glClearStencil(GLint s) {
+    FIXPIPE_COMPILE_INTO_LIST(glClearStencil(s));
     if (Context* ctx = context_outside_begin_end()) ctx->fragment_ops.stencil.clear_value = s;
 }
 
@@ -253,6 +266,7 @@ GLAPI void GLAPIENTRY glFogiv(GLenum pname, const GLint* params) {
 
 // The current fog coordinate may be set anywhere, also between glBegin and glEnd.
 GLAPI void APIENTRY glFogCoordf(GLfloat coord) {
+    FIXPIPE_COMPILE_INTO_LIST(glFogCoordf(coord));
     if (Context* ctx = fixpipe::api::context()) ctx->fragment_ops.current_fog_coord = coord;
 }
 GLAPI void APIENTRY glFogCoordd(GLdouble coord) { glFogCoordf(static_cast<GLfloat>(coord)); }
@@ -260,6 +274,7 @@ GLAPI void APIENTRY glFogCoordfv(const GLfloat* coord) { if (coord) glFogCoordf(
 GLAPI void APIENTRY glFogCoorddv(const GLdouble* coord) { if (coord) glFogCoordf(static_cast<GLfloat>(coord[0])); }
 
 GLAPI void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
+    FIXPIPE_COMPILE_INTO_LIST(glPolygonOffset(factor, units));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     ctx->fragment_ops.offset.factor = factor;
@@ -267,6 +282,7 @@ GLAPI void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
 }
 
 GLAPI void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
+    FIXPIPE_COMPILE_INTO_LIST(glLineStipple(factor, pattern));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     ctx->fragment_ops.stipple.line_factor = std::clamp(factor, 1, 256);
@@ -274,6 +290,10 @@ GLAPI void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
 }
 
 GLAPI void GLAPIENTRY glPolygonStipple(const GLubyte* mask) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        const fixpipe::api::ListPixels copy = fixpipe::api::capture_pixels(*lc, GL_COLOR_INDEX, GL_BITMAP, 32, 32, mask);
+        FIXPIPE_COMPILE_INTO_LIST(fixpipe::api::with_unpack(copy, [](const void* d) { glPolygonStipple(static_cast<const GLubyte*>(d)); }));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx || !mask) return;
     // A 32x32 bitmap unpacked with the unpack pixel-store state (GL 1.5 section 3.6.4).
@@ -316,6 +336,11 @@ GLAPI void GLAPIENTRY glGetPolygonStipple(GLubyte* mask) {
 
 // Point parameters (GL 1.4). (A static helper inside the extern "C" block has internal linkage.)
 static void point_parameter(GLenum pname, const float* v, bool vector) {
+    if (v) {  // GL_POINT_DISTANCE_ATTENUATION has three values, the others one
+        const int n = vector && pname == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1;
+        const std::array<float, 3> copy{v[0], n > 1 ? v[1] : 0.0f, n > 2 ? v[2] : 0.0f};
+        FIXPIPE_COMPILE_INTO_LIST(point_parameter(pname, copy.data(), vector));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     PointParamState& p = ctx->fragment_ops.point;
@@ -357,6 +382,10 @@ GLAPI void APIENTRY glPointParameteriv(GLenum pname, const GLint* params) {
 }
 
 GLAPI void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble* equation) {
+    if (equation) {
+        const std::array<double, 4> copy{equation[0], equation[1], equation[2], equation[3]};
+        FIXPIPE_COMPILE_INTO_LIST(glClipPlane(plane, copy.data()));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + limits::kMaxClipPlanes) return error(ctx, GL_INVALID_ENUM);

@@ -1,3 +1,5 @@
+#include <memory>
+#include <vector>
 // Raster position and pixel rectangles (GL 1.5 sections 2.13, 3.6, 3.7, 4.3.3): glRasterPos*,
 // glWindowPos*, glBitmap, glDrawPixels, glCopyPixels, glPixelZoom, glPixelTransfer*, glPixelMap*.
 // Validation and unpacking happen here; the fragments come from framebuffer/pixel_rect.cpp and go
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "api/api_support.hpp"
+#include "api/list_pixels.hpp"
 #include "api/fragment_dispatch.hpp"
 #include "framebuffer/pixel_rect.hpp"
 #include "fragment/tests.hpp"
@@ -31,6 +34,7 @@ float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 // ---- raster position ----
 
 void set_raster_pos(float x, float y, float z, float w) {
+    FIXPIPE_COMPILE_INTO_LIST(set_raster_pos(x, y, z, w));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     const CurrentAttributes& cur = ctx->current;
@@ -63,6 +67,7 @@ void set_raster_pos(float x, float y, float z, float w) {
 }
 
 void set_window_pos(float x, float y, float z) {
+    FIXPIPE_COMPILE_INTO_LIST(set_window_pos(x, y, z));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     RasterPosState& rp = ctx->fragment_ops.raster_pos;
@@ -254,6 +259,10 @@ int pixel_map_index(GLenum map) {
 }
 
 void pixel_map(GLenum map, GLsizei size, const float* values) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0 && values && size > 0) {
+        const auto copy = std::make_shared<std::vector<float>>(values, values + size);
+        FIXPIPE_COMPILE_INTO_LIST(pixel_map(map, size, copy->data()));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     const int m = pixel_map_index(map);
@@ -280,6 +289,7 @@ void get_pixel_map(GLenum map, T* out, Convert convert) {
 }
 
 void pixel_transfer(GLenum pname, float v) {
+    FIXPIPE_COMPILE_INTO_LIST(pixel_transfer(pname, v));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     PixelTransferState& pt = ctx->fragment_ops.pixel;
@@ -337,6 +347,12 @@ FIXPIPE_WINDOWPOS(d, GLdouble)
 
 GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig, GLfloat xmove, GLfloat ymove,
                                const GLubyte* bitmap) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        const fixpipe::api::ListPixels copy = fixpipe::api::capture_pixels(*lc, GL_COLOR_INDEX, GL_BITMAP, width, height, bitmap);
+        FIXPIPE_COMPILE_INTO_LIST(fixpipe::api::with_unpack(copy, [=](const void* d) {
+            glBitmap(width, height, xorig, yorig, xmove, ymove, static_cast<const GLubyte*>(d));
+        }));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
@@ -372,6 +388,10 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
 }
 
 GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        const fixpipe::api::ListPixels copy = fixpipe::api::capture_pixels(*lc, format, type, width, height, pixels);
+        FIXPIPE_COMPILE_INTO_LIST(fixpipe::api::with_unpack(copy, [=](const void* d) { glDrawPixels(width, height, format, type, d); }));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
@@ -390,6 +410,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
 }
 
 GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
+    FIXPIPE_COMPILE_INTO_LIST(glCopyPixels(x, y, width, height, type));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
@@ -440,6 +461,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
 }
 
 GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
+    FIXPIPE_COMPILE_INTO_LIST(glPixelZoom(xfactor, yfactor));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     ctx->fragment_ops.pixel.zoom_x = xfactor;

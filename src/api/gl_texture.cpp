@@ -3,8 +3,10 @@
 // texture units. Each validates its arguments and records typed state (state/texture_state.hpp);
 // prepare_texture_stage / prepare_texcoords build the per-batch state draw_dispatch hands down.
 #include "api/gl_texture.hpp"
+#include "api/list_pixels.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -167,6 +169,12 @@ void generate_mipmaps(TextureObject& tex) {
 
 void tex_image(GLenum target_enum, int dims, GLint level, GLint internal_format, GLsizei w, GLsizei h, GLint border,
                GLenum format, GLenum type, const void* pixels) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        const fixpipe::api::ListPixels copy = fixpipe::api::capture_pixels(*lc, format, type, w, h, pixels);  // unpacked now (section 5.4)
+        FIXPIPE_COMPILE_INTO_LIST(fixpipe::api::with_unpack(copy, [=](const void* d) {
+            tex_image(target_enum, dims, level, internal_format, w, h, border, format, type, d);
+        }));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget target;
@@ -205,6 +213,12 @@ void tex_image(GLenum target_enum, int dims, GLint level, GLint internal_format,
 
 void tex_sub_image(GLenum target_enum, int dims, GLint level, GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,
                    GLenum type, const void* pixels) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        const fixpipe::api::ListPixels copy = fixpipe::api::capture_pixels(*lc, format, type, w, h, pixels);
+        FIXPIPE_COMPILE_INTO_LIST(fixpipe::api::with_unpack(copy, [=](const void* d) {
+            tex_sub_image(target_enum, dims, level, x, y, w, h, format, type, d);
+        }));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget target;
@@ -250,6 +264,7 @@ void read_framebuffer_rect(const Context& ctx, int x, int y, int w, int h, std::
 
 void copy_tex_image(GLenum target_enum, int dims, GLint level, GLenum internal_format, GLint x, GLint y, GLsizei w,
                     GLsizei h, GLint border) {
+    FIXPIPE_COMPILE_INTO_LIST(copy_tex_image(target_enum, dims, level, internal_format, x, y, w, h, border));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget target;
@@ -271,6 +286,7 @@ void copy_tex_image(GLenum target_enum, int dims, GLint level, GLenum internal_f
 
 void copy_tex_sub_image(GLenum target_enum, int dims, GLint level, GLint xoff, GLint yoff, GLint x, GLint y, GLsizei w,
                         GLsizei h) {
+    FIXPIPE_COMPILE_INTO_LIST(copy_tex_sub_image(target_enum, dims, level, xoff, yoff, x, y, w, h));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget target;
@@ -337,6 +353,9 @@ GLenum filter_enum(TexFilter f) {
 // values: the parameter as floats; is_int: it came from an integer call (colours are then
 // normalized integers).
 void tex_parameter(GLenum target_enum, GLenum pname, const double* values, int count, bool is_int) {
+    std::array<double, 4> copy{};  // the values, copied for a display list
+    for (int i = 0; i < count && i < 4; ++i) copy[i] = values[i];
+    FIXPIPE_COMPILE_INTO_LIST(tex_parameter(target_enum, pname, copy.data(), count, is_int));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget target;
@@ -503,6 +522,9 @@ GLenum operand_enum(CombineOperand o) {
 }
 
 void tex_env(GLenum target, GLenum pname, const double* values, int count, bool is_int) {
+    std::array<double, 4> copy{};  // the values, copied for a display list
+    for (int i = 0; i < count && i < 4; ++i) copy[i] = values[i];
+    FIXPIPE_COMPILE_INTO_LIST(tex_env(target, pname, copy.data(), count, is_int));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TexEnvState& env = ctx->texture.unit[ctx->active_texture].env;
@@ -605,6 +627,9 @@ int decode_coord(GLenum coord) {
 }
 
 void tex_gen(GLenum coord, GLenum pname, const double* values, int count) {
+    std::array<double, 4> copy{};  // the values, copied for a display list
+    for (int i = 0; i < count && i < 4; ++i) copy[i] = values[i];
+    FIXPIPE_COMPILE_INTO_LIST(tex_gen(coord, pname, copy.data(), count));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     const int c = decode_coord(coord);
@@ -700,6 +725,7 @@ GLAPI void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
 }
 
 GLAPI void GLAPIENTRY glBindTexture(GLenum target, GLuint texture) {
+    FIXPIPE_COMPILE_INTO_LIST(glBindTexture(target, texture));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     TextureTarget t;
@@ -756,6 +782,7 @@ GLAPI GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint* textur
 // ---- units ---------------------------------------------------------------------------------------
 
 GLAPI void GLAPIENTRY glActiveTexture(GLenum texture) {
+    FIXPIPE_COMPILE_INTO_LIST(glActiveTexture(texture));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (texture < GL_TEXTURE0 || texture >= GL_TEXTURE0 + static_cast<GLenum>(limits::kTextureUnits))

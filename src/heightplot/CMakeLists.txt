@@ -82,6 +82,37 @@ function(heightplot_add_cli_tests source_dir binary_dir)
         set_tests_properties(heightplot.figure-${figure} PROPERTIES DISABLED TRUE)
       endif()
     endforeach()
+    # Other options, the same way: name, then the options separated by |.
+    set(HEIGHTPLOT_COMPARISONS
+      "colormap-flat-unlit|--colormap|rainbow|--no-lighting"
+      "colormap-lit|--colormap|viridis|--shading|gouraud"
+      "colormap-grid|--function|peaks|--samples|60x40|--colormap|coolwarm|--shading|gouraud|--grid"
+      "texenv-decal|--texture|checker:4|--texenv|decal|--shading|gouraud"
+      "texenv-blend|--texture|checker:4|--texenv|blend"
+      "texenv-replace|--texture|checker:4|--texenv|replace"
+      "additive|--alpha|0.5|--blend|additive|--grid|--shading|gouraud"
+      "ortho|--ortho|--grid"
+      "specular|--specular|0.8|--shininess|20|--shading|gouraud"
+      "positional-light|--light|1,1,1,1|--shading|gouraud|--normals|area"
+      "radial-saddle|--function|saddle|--sampling|radial:0.3,0.3|--samples|40|--shading|gouraud|--normals|area"
+      "camera-fit|--eye|3,3,2|--viewport|fit|--aspect|2"
+      "nan-holes|--function|sqrt(1-x*x-y*y)|--shading|gouraud|--normals|average|--grid")
+    # A comparison needing a GL feature fixpipe does not have yet goes here, with the reason.
+    set(HEIGHTPLOT_DISABLED_COMPARISONS "")
+    foreach(entry IN LISTS HEIGHTPLOT_COMPARISONS)
+      string(FIND "${entry}" "|" bar)
+      string(SUBSTRING "${entry}" 0 ${bar} name)
+      math(EXPR bar "${bar} + 1")
+      string(SUBSTRING "${entry}" ${bar} -1 options)
+      add_test(NAME heightplot.compare-${name}
+               COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:heightplot> -DMESA=$<TARGET_FILE:heightplot-mesa>
+                       -DCOMPARE=$<TARGET_FILE:heightplot-png-compare> -DFIGURE=${name} "-DARGS=${options}"
+                       -DWORK=${binary_dir}/compare-test-${name} -P ${source_dir}/tests/figures_test.cmake)
+      set_tests_properties(heightplot.compare-${name} PROPERTIES LABELS "heightplot")
+      if(name IN_LIST HEIGHTPLOT_DISABLED_COMPARISONS)
+        set_tests_properties(heightplot.compare-${name} PROPERTIES DISABLED TRUE)
+      endif()
+    endforeach()
   endif()
 endfunction()
 

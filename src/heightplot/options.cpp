@@ -330,9 +330,9 @@ ParseOutcome parse_command_line(int argc, const char *const *argv, std::ostream 
             bad("--up", "must not be the zero vector");
         if (o.fov && !(*o.fov > 0 && *o.fov < 180))
             bad("--fov", "must be between 0 and 180 degrees");
-        if (o.near_plane && !(*o.near_plane > 0))
+        if (o.near_plane && !(*o.near_plane > 0 && std::isfinite(*o.near_plane)))
             bad("--near", "must be positive");
-        if (o.far_plane && !(*o.far_plane > (o.near_plane ? *o.near_plane : 0)))
+        if (o.far_plane && !(*o.far_plane > (o.near_plane ? *o.near_plane : 0) && std::isfinite(*o.far_plane)))
             bad("--far", "must be beyond the near plane");
         {
             const auto l = parse_numbers(light, 4);
@@ -352,7 +352,9 @@ ParseOutcome parse_command_line(int argc, const char *const *argv, std::ostream 
         else bad("--viewport", "expected fit or stretch, got '" + viewport + "'");
         if (o.aspect && !(*o.aspect > 0 && std::isfinite(*o.aspect)))
             bad("--aspect", "must be positive");
-        if (o.frames < 0 || o.frames > max_frames)
+        if (!std::isfinite(o.orbit_degrees))
+            bad("--orbit", "must be a finite number of degrees");
+        if ((app.count("--frames") && o.frames == 0) || o.frames < 0 || o.frames > max_frames)
             bad("--frames", "must be 1.." + std::to_string(max_frames));
         if (!frame_range.empty()) {
             const auto colon = frame_range.find(':');

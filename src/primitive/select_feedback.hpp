@@ -45,12 +45,18 @@ struct SelectFeedbackState {
         else select_overflow = true;
         ++select_count;
     }
+    // Window z as a hit-record word: z * (2^32 - 1) in float, as Mesa computes it (the float
+    // constant is 2^32; z = 1 wraps to 0 exactly as Mesa's conversion does on x86-64).
+    static GLuint depth_word(float z) {
+        const float scaled = 4294967295.0f * z;
+        return static_cast<GLuint>(static_cast<std::int64_t>(scaled) & 0xFFFFFFFF);
+    }
     // Emit the pending hit record (GL 1.5 section 5.2): name count, min z, max z, names.
     void flush_hit() {
         if (!hit) return;
         write_select(static_cast<GLuint>(name_depth));
-        write_select(static_cast<GLuint>(static_cast<double>(hit_min_z) * 4294967295.0));
-        write_select(static_cast<GLuint>(static_cast<double>(hit_max_z) * 4294967295.0));
+        write_select(depth_word(hit_min_z));
+        write_select(depth_word(hit_max_z));
         for (int i = 0; i < name_depth; ++i) write_select(name_stack[i]);
         ++hits;
         hit = false;

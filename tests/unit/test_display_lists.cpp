@@ -109,3 +109,40 @@ TEST_CASE("display lists: errors") {
     glCallLists(1, GL_DOUBLE, nullptr);
     CHECK(glGetError() == GL_INVALID_ENUM);
 }
+
+TEST_CASE("display lists: texture images, parameters and fragment state are compiled with copies of their data") {
+    fixpipe::test::OffscreenContext direct(32, 32, 0), listed(32, 32, 0);
+    auto scene = [](const GLubyte* texels) {
+        GLuint tex = 0;
+        glGenTextures(1, &tex);  // not compiled: executes immediately
+        glBindTexture(GL_TEXTURE_2D, tex);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, 2, 2, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, texels);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glEnable(GL_TEXTURE_2D);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        glColor4f(1, 0.5f, 0.25f, 0.5f);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0); glVertex2f(-1, -1);
+        glTexCoord2f(1, 0); glVertex2f(1, -1);
+        glTexCoord2f(1, 1); glVertex2f(1, 1);
+        glTexCoord2f(0, 1); glVertex2f(-1, 1);
+        glEnd();
+    };
+    GLubyte texels[4] = {255, 64, 128, 0};
+    OSMesaMakeCurrent(direct.ctx, direct.pixels.data(), GL_UNSIGNED_BYTE, 32, 32);
+    scene(texels);
+    OSMesaMakeCurrent(listed.ctx, listed.pixels.data(), GL_UNSIGNED_BYTE, 32, 32);
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    scene(texels);
+    glEndList();
+    texels[0] = texels[1] = texels[2] = texels[3] = 7;  // the list holds its own copy
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 8);             // and the unpack state it was compiled under
+    glCallList(list);
+    CHECK(listed.pixels == direct.pixels);
+    CHECK(glGetError() == GL_NO_ERROR);
+}

@@ -495,7 +495,9 @@ TEST_CASE("command line: every bad value is a usage error naming its option") {
         {{"--aspect", "-1"}, "--aspect"},           {{"--frame-range", "3:5"}, "--frame-range"},
         {{"--frames", "4", "--frame-range", "3:5"}, "--frame-range"}, {{"--frames", "4", "--frame-range", "3:3"}, "--frame-range"},
         {{"--domain", "0:1:0"}, "--domain"},        {{"--domain", "1:0:0:1"}, "--domain"},
-        {{"--nan", "zero"}, "--nan"},               {{"--figure", "2.4"}, "--figure"},
+        {{"--nan", "zero"}, "--nan"},               {{"--frames", "0"}, "--frames"},
+        {{"--frames", "3", "--orbit", "inf"}, "--orbit"}, {{"--far", "inf"}, "--far"},
+        {{"--fov", "nan"}, "--fov"},                {{"--alpha", "nan"}, "--alpha"},               {{"--figure", "2.4"}, "--figure"},
         {{"--data", "a.csv", "--function", "saddle"}, "--data"}, {{"--zscale", "0"}, "--zscale"},
     };
     for (const auto &[args, option] : cases) {
