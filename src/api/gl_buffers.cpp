@@ -29,6 +29,21 @@ BufferObject* bound(Context* ctx, GLenum target) {
     return obj;
 }
 
+// The bound buffer a (Get)BufferSubData range lies in, with the spec's errors otherwise.
+BufferObject* sub_data_buffer(Context* ctx, GLenum target, GLintptr offset, GLsizeiptr size) {
+    BufferObject* b = bound(ctx, target);
+    if (!b) return nullptr;
+    if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size()) {
+        error(ctx, GL_INVALID_VALUE);
+        return nullptr;
+    }
+    if (b->mapped) {
+        error(ctx, GL_INVALID_OPERATION);
+        return nullptr;
+    }
+    return b;
+}
+
 bool valid_usage(GLenum usage) {
     switch (usage) {
         case GL_STREAM_DRAW: case GL_STREAM_READ: case GL_STREAM_COPY:
@@ -107,23 +122,15 @@ GLAPI void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const GLvoid*
 GLAPI void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid* data) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
-    BufferObject* b = bound(ctx, target);
-    if (!b) return;
-    if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
-        return error(ctx, GL_INVALID_VALUE);
-    if (b->mapped) return error(ctx, GL_INVALID_OPERATION);
-    if (data && size) std::memcpy(b->data.data() + offset, data, static_cast<std::size_t>(size));
+    if (BufferObject* b = sub_data_buffer(ctx, target, offset, size); b && data && size)
+        std::memcpy(b->data.data() + offset, data, static_cast<std::size_t>(size));
 }
 
 GLAPI void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid* data) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
-    BufferObject* b = bound(ctx, target);
-    if (!b) return;
-    if (offset < 0 || size < 0 || static_cast<std::size_t>(offset) + static_cast<std::size_t>(size) > b->data.size())
-        return error(ctx, GL_INVALID_VALUE);
-    if (b->mapped) return error(ctx, GL_INVALID_OPERATION);
-    if (data && size) std::memcpy(data, b->data.data() + offset, static_cast<std::size_t>(size));
+    if (BufferObject* b = sub_data_buffer(ctx, target, offset, size); b && data && size)
+        std::memcpy(data, b->data.data() + offset, static_cast<std::size_t>(size));
 }
 
 GLAPI GLvoid* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {

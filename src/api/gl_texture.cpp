@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "api/api_support.hpp"
 #include "api/gl_texture_pixels.hpp"
@@ -685,6 +686,34 @@ int get_tex_gen(Context& ctx, GLenum coord, GLenum pname, double out[4]) {
 template <class T>
 void to_doubles(const T* in, int n, double* out) { for (int i = 0; i < n; ++i) out[i] = static_cast<double>(in[i]); }
 
+// The vector forms of glTexParameter/glTexEnv: one value, or four for the colour parameter
+// (integer colours are mapped from the integer range).
+template <class T>
+void set_vector(void (*apply)(GLenum, GLenum, const double*, int, bool), GLenum target, GLenum pname, const T* params,
+                GLenum colour_pname) {
+    if (!params) return;
+    double v[4] = {};
+    const bool colour = pname == colour_pname;
+    to_doubles(params, colour ? 4 : 1, v);
+    apply(target, pname, v, 4, colour && std::is_integral_v<T>);
+}
+
+// The matching queries: floats as stored; integers rounded, colours mapped to the integer range.
+template <class T>
+void get_vector(int (*query)(Context&, GLenum, GLenum, double*, bool&), GLenum target, GLenum pname, T* params) {
+    Context* ctx = context_outside_begin_end();
+    if (!ctx) return;
+    double v[4];
+    bool colour = false;
+    const int n = query(*ctx, target, pname, v, colour);
+    if (n <= 0) return error(ctx, GL_INVALID_ENUM);
+    if (!params) return;
+    for (int i = 0; i < n; ++i) {
+        if constexpr (std::is_integral_v<T>) params[i] = colour ? normalized_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
+        else params[i] = static_cast<T>(v[i]);
+    }
+}
+
 }  // namespace
 
 extern "C" {
@@ -858,36 +887,17 @@ GLAPI void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param) 
     tex_parameter(target, pname, v, 1, false);
 }
 GLAPI void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
-    if (!params) return;
-    double v[4] = {};
-    to_doubles(params, pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1, v);
-    tex_parameter(target, pname, v, 4, false);
+    set_vector(tex_parameter, target, pname, params, GL_TEXTURE_BORDER_COLOR);
 }
 GLAPI void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint* params) {
-    if (!params) return;
-    double v[4] = {};
-    to_doubles(params, pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1, v);
-    tex_parameter(target, pname, v, 4, pname == GL_TEXTURE_BORDER_COLOR);
+    set_vector(tex_parameter, target, pname, params, GL_TEXTURE_BORDER_COLOR);
 }
 
 GLAPI void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
-    Context* ctx = context_outside_begin_end();
-    if (!ctx) return;
-    double v[4];
-    bool colour;
-    const int n = get_tex_parameter(*ctx, target, pname, v, colour);
-    if (n <= 0) return error(ctx, GL_INVALID_ENUM);
-    if (params) for (int i = 0; i < n; ++i) params[i] = static_cast<GLfloat>(v[i]);
+    get_vector(get_tex_parameter, target, pname, params);
 }
 GLAPI void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
-    Context* ctx = context_outside_begin_end();
-    if (!ctx) return;
-    double v[4];
-    bool colour;
-    const int n = get_tex_parameter(*ctx, target, pname, v, colour);
-    if (n <= 0) return error(ctx, GL_INVALID_ENUM);
-    if (params)
-        for (int i = 0; i < n; ++i) params[i] = colour ? normalized_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
+    get_vector(get_tex_parameter, target, pname, params);
 }
 
 GLAPI void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
@@ -917,35 +927,16 @@ GLAPI void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param) {
     tex_env(target, pname, v, 1, false);
 }
 GLAPI void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
-    if (!params) return;
-    double v[4] = {};
-    to_doubles(params, pname == GL_TEXTURE_ENV_COLOR ? 4 : 1, v);
-    tex_env(target, pname, v, 4, false);
+    set_vector(tex_env, target, pname, params, GL_TEXTURE_ENV_COLOR);
 }
 GLAPI void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint* params) {
-    if (!params) return;
-    double v[4] = {};
-    to_doubles(params, pname == GL_TEXTURE_ENV_COLOR ? 4 : 1, v);
-    tex_env(target, pname, v, 4, pname == GL_TEXTURE_ENV_COLOR);
+    set_vector(tex_env, target, pname, params, GL_TEXTURE_ENV_COLOR);
 }
 GLAPI void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
-    Context* ctx = context_outside_begin_end();
-    if (!ctx) return;
-    double v[4];
-    bool colour;
-    const int n = get_tex_env(*ctx, target, pname, v, colour);
-    if (n <= 0) return error(ctx, GL_INVALID_ENUM);
-    if (params) for (int i = 0; i < n; ++i) params[i] = static_cast<GLfloat>(v[i]);
+    get_vector(get_tex_env, target, pname, params);
 }
 GLAPI void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint* params) {
-    Context* ctx = context_outside_begin_end();
-    if (!ctx) return;
-    double v[4];
-    bool colour;
-    const int n = get_tex_env(*ctx, target, pname, v, colour);
-    if (n <= 0) return error(ctx, GL_INVALID_ENUM);
-    if (params)
-        for (int i = 0; i < n; ++i) params[i] = colour ? normalized_to_int(v[i]) : static_cast<GLint>(std::lround(v[i]));
+    get_vector(get_tex_env, target, pname, params);
 }
 
 // ---- texgen --------------------------------------------------------------------------------------

@@ -36,69 +36,6 @@ void interpolate(PipelineVertex& dst, float t, const PipelineVertex& out, const 
 
 }  // namespace
 
-void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint8_t mask,
-                   const ViewportTransform& vp, ClippedPolygon& result) {
-    // Two vertex lists ping-pong between planes; each holds copies, since new vertices are made.
-    PipelineVertex lists[2][kMaxClippedVertices + 1];
-    int n = 3;
-    lists[0][0] = c;
-    lists[0][1] = a;
-    lists[0][2] = b;
-    int in = 0;
-    while (mask && n >= 3) {
-        const int plane = std::countr_zero(static_cast<unsigned>(mask));
-        mask &= static_cast<std::uint8_t>(~(1u << plane));
-        PipelineVertex* src = lists[in];
-        PipelineVertex* dst = lists[in ^ 1];
-        int out_count = 0;
-        src[n] = src[0];
-        const PipelineVertex* prev = &src[0];
-        float dp_prev = clip_distance(*prev, plane);
-        for (int i = 1; i <= n; ++i) {
-            const PipelineVertex& cur = src[i];
-            const float dp = clip_distance(cur, plane);
-            if (!(dp_prev < 0.0f)) dst[out_count++] = *prev;
-            if (different_signs(dp, dp_prev)) {
-                PipelineVertex& nv_out = dst[out_count++];
-                if (dp < 0.0f) {
-                    const float t = dp / (dp - dp_prev);  // leaving: t measured from the outside vertex
-                    interpolate(nv_out, t, cur, *prev, vp);
-                    nv_out.edge_flag = false;  // no visible edge along a frustum plane
-                } else {
-                    const float t = dp_prev / (dp_prev - dp);  // coming back in
-                    interpolate(nv_out, t, *prev, cur, vp);
-                    nv_out.edge_flag = prev->edge_flag;
-                }
-            }
-            prev = &cur;
-            dp_prev = dp;
-        }
-        n = out_count;
-        in ^= 1;
-    }
-    result.count = n >= 3 ? n : 0;
-    for (int i = 0; i < result.count; ++i) result.v[i] = lists[in][i];
-}
-
-bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportTransform& vp, PipelineVertex& out_a,
-               PipelineVertex& out_b) {
-    float t0 = 0.0f, t1 = 0.0f;
-    const std::uint8_t mask = a.clip_mask | b.clip_mask;
-    for (int plane = 0; plane < 6; ++plane) {
-        if (!(mask & (1u << plane))) continue;
-        const float dp0 = clip_distance(a, plane), dp1 = clip_distance(b, plane);
-        if (dp0 < 0.0f && dp1 < 0.0f) return false;  // wholly outside this plane
-        if (dp1 < 0.0f) t1 = std::max(t1, dp1 / (dp1 - dp0));
-        if (dp0 < 0.0f) t0 = std::max(t0, dp0 / (dp0 - dp1));
-        if (t0 + t1 >= 1.0f) return false;
-    }
-    out_a = a;
-    out_b = b;
-    if (a.clip_mask) interpolate(out_a, t0, a, b, vp);
-    if (b.clip_mask) interpolate(out_b, t1, b, a, vp);
-    return true;
-}
-
 // ---- User clip planes (issue 6): the same algorithms over frustum planes then user planes ----
 
 namespace {
@@ -179,6 +116,19 @@ bool clip_line_user(const PipelineVertex& a, const PipelineVertex& b, std::uint3
     if (t0 > 0.0f || a.clip_mask) interpolate(out_a, t0, a, b, vp);
     if (t1 > 0.0f || b.clip_mask) interpolate(out_b, t1, b, a, vp);
     return true;
+}
+
+// The frustum-only entry points: the same clipper with no user planes.
+void clip_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c, std::uint8_t mask,
+                   const ViewportTransform& vp, ClippedPolygon& result) {
+    static const UserClipConfig kNoUserPlanes{};
+    clip_triangle_user(a, b, c, mask, kNoUserPlanes, vp, result);
+}
+
+bool clip_line(const PipelineVertex& a, const PipelineVertex& b, const ViewportTransform& vp, PipelineVertex& out_a,
+               PipelineVertex& out_b) {
+    static const UserClipConfig kNoUserPlanes{};
+    return clip_line_user(a, b, a.clip_mask | b.clip_mask, kNoUserPlanes, vp, out_a, out_b);
 }
 
 }  // namespace fixpipe

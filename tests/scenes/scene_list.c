@@ -2,6 +2,8 @@
 #include "scenes.h"
 
 #include <GL/gl.h>
+#include <GL/glu.h>
+#include <math.h>
 #include <string.h>
 
 static const struct fp_scene *const fp_tables[] = {fp_scenes_primitives, fp_scenes_pipeline,
@@ -57,4 +59,15 @@ void fp_ortho_pixels(int width, int height) {
   glOrtho(0.0, (double)width, 0.0, (double)height, -1.0, 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
+}
+
+float fp_gaussian(float x, float y) { return expf(-(x * x + y * y)); }
+
+void fp_book_camera(int w, int h) {
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  gluPerspective(40.0, (double)w / (double)h, 0.5, 20.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  gluLookAt(2.6, -3.2, 2.4, 0.0, 0.0, 0.25, 0.0, 0.0, 1.0);
 }

@@ -38,6 +38,11 @@ unsigned int fp_rng_next(struct fp_rng *rng);
 /* Uniform in [lo, hi): 24 random bits, so the value is exact in float. */
 float fp_rng_range(struct fp_rng *rng, float lo, float hi);
 
+/* The book's Figure 2.1 set-up, shared by the scene files: the Gaussian z = exp(-(x^2 + y^2)) and
+   the perspective camera looking at its [-1, 1]^2 domain from beyond the bounding box. */
+float fp_gaussian(float x, float y);
+void fp_book_camera(int width, int height);
+
 /* glOrtho mapping window pixels (0..w, 0..h) with z in [-1, 1]; identity modelview. */
 void fp_ortho_pixels(int width, int height);
 

@@ -18,17 +18,6 @@
 /* The book's height plot: exp(-(x^2+y^2)) on [-1,1]^2, 30x30 samples as GL_QUADS over the red
  * sample grid at z = 0, perspective camera (as heightplot and scenes_pipeline.c draw it). */
 
-static float gaussian(float x, float y) { return expf(-(x * x + y * y)); }
-
-static void plot_camera(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(40.0, (double)w / (double)h, 0.5, 20.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  gluLookAt(2.6, -3.2, 2.4, 0.0, 0.0, 0.25, 0.0, 0.0, 1.0);
-}
-
 static float sample(int i, int n) { return -1.0f + 2.0f * (float)i / (float)(n - 1); }
 
 static void plot_grid(int n) {
@@ -51,7 +40,7 @@ static void plot_quads(int n, float alpha) {
       static const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
       for (int k = 0; k < 4; ++k) {
         float x = sample(i + corner[k][0], n), y = sample(j + corner[k][1], n);
-        glVertex3f(x, y, gaussian(x, y));
+        glVertex3f(x, y, fp_gaussian(x, y));
       }
     }
   glEnd();
@@ -59,14 +48,14 @@ static void plot_quads(int n, float alpha) {
 
 /* Figure 2.7a: the grid alone, opaque, on black. */
 static void draw_fig2_7a(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   plot_grid(30);
 }
 
 /* Figure 2.7b: the plot with alpha 0.7 blended (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) over the grid. */
 static void draw_fig2_7b(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   plot_grid(30);
   glEnable(GL_BLEND);
@@ -77,7 +66,7 @@ static void draw_fig2_7b(int w, int h) {
 /* Figure 2.7c: as 2.7b with depth writes off while blending, so hidden parts of the surface blend
  * too (the surface and the grid both show through). */
 static void draw_fig2_7c(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   plot_grid(30);
   glEnable(GL_BLEND);
@@ -113,7 +102,7 @@ static void draw_blend_additive(int w, int h) {
 
 /* Additive blending on the book's plot: SRC_ALPHA, ONE over the grid with depth writes off. */
 static void draw_blend_additive_plot(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   plot_grid(30);
   glEnable(GL_BLEND);
@@ -234,7 +223,7 @@ static void draw_logic_ops(int w, int h) {
 
 static void fogged_plot(int w, int h, GLenum mode) {
   static const GLfloat fog_colour[4] = {0.55f, 0.6f, 0.7f, 1.0f};
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_FOG);
   glFogi(GL_FOG_MODE, mode);
@@ -248,7 +237,7 @@ static void fogged_plot(int w, int h, GLenum mode) {
     for (int i = 0; i + 1 < 30; ++i) {
       static const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
       for (int k = 0; k < 4; ++k) {
-        float x = sample(i + corner[k][0], 30), y = sample(j + corner[k][1], 30), z = gaussian(x, y);
+        float x = sample(i + corner[k][0], 30), y = sample(j + corner[k][1], 30), z = fp_gaussian(x, y);
         glColor3f(z, 0.3f + 0.5f * (1.0f - z), 1.0f - z);
         glVertex3f(x, y, z);
       }
@@ -283,7 +272,7 @@ static void draw_stencil_mask(int w, int h) {
   glEnd();
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glStencilFunc(GL_NOTEQUAL, 1, 0xFF);
   plot_grid(30);
@@ -326,7 +315,7 @@ static void draw_stencil_ops(int w, int h) {
 /* Hidden-line drawing: the filled plot pushed back with GL_POLYGON_OFFSET_FILL, its wireframe on
  * top; and a second copy with the wireframe pulled forward by GL_POLYGON_OFFSET_LINE. */
 static void draw_polygon_offset(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glViewport(0, 0, w / 2, h);
   glEnable(GL_POLYGON_OFFSET_FILL);
@@ -350,7 +339,7 @@ static void draw_polygon_offset(int w, int h) {
 
 /* Points of polygon mode POINT offset towards the viewer over the filled plot. */
 static void draw_polygon_offset_point(int w, int h) {
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   plot_quads(16, 1.0f);
   glEnable(GL_POLYGON_OFFSET_POINT);
@@ -397,7 +386,7 @@ static void draw_user_clip_planes(int w, int h) {
   static const GLdouble p0[4] = {1.0, 0.3, 0.0, 0.35};  /* object space at glClipPlane time */
   static const GLdouble p1[4] = {0.0, -1.0, 0.2, 0.6};
   static const GLdouble p2[4] = {0.0, 0.0, 1.0, -0.05};
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glClipPlane(GL_CLIP_PLANE0, p0);
   glPushMatrix();
@@ -412,7 +401,7 @@ static void draw_user_clip_planes(int w, int h) {
     for (int i = 0; i + 1 < 30; ++i) {
       static const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
       for (int k = 0; k < 4; ++k) {
-        float x = sample(i + corner[k][0], 30), y = sample(j + corner[k][1], 30), z = gaussian(x, y);
+        float x = sample(i + corner[k][0], 30), y = sample(j + corner[k][1], 30), z = fp_gaussian(x, y);
         glColor3f(z, 0.3f + 0.5f * (1.0f - z), 1.0f - z);
         glVertex3f(x, y, z);
       }
@@ -425,7 +414,7 @@ static void draw_user_clip_planes(int w, int h) {
   glColor3f(1.0f, 1.0f, 1.0f);
   glBegin(GL_POINTS);
   for (int j = 0; j < 30; ++j)
-    for (int i = 0; i < 30; ++i) glVertex3f(sample(i, 30), sample(j, 30), gaussian(sample(i, 30), sample(j, 30)) + 0.02f);
+    for (int i = 0; i < 30; ++i) glVertex3f(sample(i, 30), sample(j, 30), fp_gaussian(sample(i, 30), sample(j, 30)) + 0.02f);
   glEnd();
 }
 
@@ -577,7 +566,7 @@ static void draw_wide_smooth_points(int w, int h) {
 /* Point parameters: distance attenuation with size limits, points over the plot's samples. */
 static void draw_point_parameters(int w, int h) {
   static const GLfloat attenuation[3] = {0.1f, 0.2f, 0.03f};
-  plot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, attenuation);
   glPointParameterf(GL_POINT_SIZE_MIN, 1.5f);
@@ -588,7 +577,7 @@ static void draw_point_parameters(int w, int h) {
     for (int i = 0; i < 12; ++i) {
       float x = sample(i, 12), y = sample(j, 12);
       glColor3f(0.5f + 0.5f * x, 0.5f + 0.5f * y, 0.8f);
-      glVertex3f(x * 1.4f, y * 1.4f, gaussian(x, y));
+      glVertex3f(x * 1.4f, y * 1.4f, fp_gaussian(x, y));
     }
   glEnd();
 }

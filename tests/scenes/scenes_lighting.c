@@ -34,17 +34,6 @@ static void perspective_camera(int w, int h, double ex, double ey, double ez) {
  * with explicit ambient/diffuse/specular intensities and a directional position set after the
  * camera; the sample domain framed in red under the plot. Same camera as scenes_pipeline.c. */
 
-static float gaussian(float x, float y) { return expf(-(x * x + y * y)); }
-
-static void book_camera(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(40.0, (double)w / (double)h, 0.5, 20.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  gluLookAt(2.6, -3.2, 2.4, 0.0, 0.0, 0.25, 0.0, 0.0, 1.0);
-}
-
 static void book_light(void) {
   light4(GL_LIGHT0, GL_AMBIENT, 0.1f, 0.1f, 0.1f, 1.0f);
   light4(GL_LIGHT0, GL_DIFFUSE, 0.8f, 0.8f, 0.8f, 1.0f);
@@ -79,7 +68,7 @@ static void book_plot(int n, int smooth) {
       for (int k = 0; k < 4; ++k) {
         p[k][0] = -1.0f + 2.0f * (float)(i + corner[k][0]) / (float)(n - 1);
         p[k][1] = -1.0f + 2.0f * (float)(j + corner[k][1]) / (float)(n - 1);
-        p[k][2] = gaussian(p[k][0], p[k][1]);
+        p[k][2] = fp_gaussian(p[k][0], p[k][1]);
       }
       if (!smooth) {
         const float a[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
@@ -107,7 +96,7 @@ static void book_plot(int n, int smooth) {
 static void draw_book_figure(int w, int h, int n, int smooth) {
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
-  book_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glShadeModel(smooth ? GL_SMOOTH : GL_FLAT);
   book_light();

@@ -12,17 +12,6 @@
 /* The book's Figure 2.1 / 2.2 geometry: exp(-(x^2+y^2)) on [-1,1]^2 sampled n x n, drawn as
  * (n-1) x (n-1) GL_QUADS, colour (0.3, 0.8, 0.37), unlit, perspective camera. */
 
-static float gaussian(float x, float y) { return expf(-(x * x + y * y)); }
-
-static void heightplot_camera(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(40.0, (double)w / (double)h, 0.5, 20.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  gluLookAt(2.6, -3.2, 2.4, 0.0, 0.0, 0.25, 0.0, 0.0, 1.0);
-}
-
 /* colour_by_height: smooth colour from the height instead of the book's constant colour. */
 static void heightplot_quads(int n, int colour_by_height) {
   glBegin(GL_QUADS);
@@ -32,7 +21,7 @@ static void heightplot_quads(int n, int colour_by_height) {
       for (int k = 0; k < 4; ++k) {
         float x = -1.0f + 2.0f * (float)(i + corner[k][0]) / (float)(n - 1);
         float y = -1.0f + 2.0f * (float)(j + corner[k][1]) / (float)(n - 1);
-        float z = gaussian(x, y);
+        float z = fp_gaussian(x, y);
         if (colour_by_height)
           glColor3f(z, 0.3f + 0.5f * (1.0f - z), 1.0f - z);
         else
@@ -45,26 +34,26 @@ static void heightplot_quads(int n, int colour_by_height) {
 }
 
 static void draw_fig2_1(int w, int h) {
-  heightplot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   heightplot_quads(30, 0);
 }
 
 static void draw_fig2_2(int w, int h) {
-  heightplot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   heightplot_quads(10, 0);
 }
 
 static void draw_fig2_2_wire(int w, int h) {
-  heightplot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
   heightplot_quads(10, 0);
 }
 
 static void draw_heightplot_colours(int w, int h) {
-  heightplot_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   heightplot_quads(30, 1);
 }

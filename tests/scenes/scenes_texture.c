@@ -92,17 +92,6 @@ static void alpha_to_colour_unit(void) {
  * with a 64x64 LUMINANCE checkerboard, texture coordinates (x + 1, y + 1) = x, y scaled to [0, 2],
  * GL_REPEAT, GL_MODULATE. */
 
-static float gaussian(float x, float y) { return expf(-(x * x + y * y)); }
-
-static void book_camera(int w, int h) {
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  gluPerspective(40.0, (double)w / (double)h, 0.5, 20.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  gluLookAt(2.6, -3.2, 2.4, 0.0, 0.0, 0.25, 0.0, 0.0, 1.0);
-}
-
 static void book_light(void) {
   const GLfloat ambient[4] = {0.1f, 0.1f, 0.1f, 1.0f}, diffuse[4] = {0.8f, 0.8f, 0.8f, 1.0f};
   const GLfloat specular[4] = {0.0f, 0.0f, 0.0f, 1.0f}, position[4] = {1.0f, -1.5f, 2.0f, 0.0f};
@@ -120,7 +109,7 @@ static void draw_fig2_6(int w, int h) {
   const int n = 30;
   glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  book_camera(w, h);
+  fp_book_camera(w, h);
   glEnable(GL_DEPTH_TEST);
   book_light();
   checker_image(checker, 64, 8);
@@ -139,7 +128,7 @@ static void draw_fig2_6(int w, int h) {
       for (int k = 0; k < 4; ++k) {
         const float x = -1.0f + 2.0f * (float)(i + corner[k][0]) / (float)(n - 1);
         const float y = -1.0f + 2.0f * (float)(j + corner[k][1]) / (float)(n - 1);
-        const float f = gaussian(x, y);
+        const float f = fp_gaussian(x, y);
         const float v[3] = {2.0f * x * f, 2.0f * y * f, 1.0f};
         const float len = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
         glNormal3f(v[0] / len, v[1] / len, v[2] / len);
