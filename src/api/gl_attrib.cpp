@@ -151,6 +151,7 @@ GLAPI void GLAPIENTRY glPopAttrib(void) {
         c.color.clear_value = f.color.clear_value;
         c.color.write_mask = f.color.write_mask;
     }
+    if (m & GL_ACCUM_BUFFER_BIT) c.color.accum_clear_value = f.color.accum_clear_value;
     if (m & GL_HINT_BIT) c.hints = f.hints;
     if (m & GL_SCISSOR_BIT) c.scissor = f.scissor;
     if (m & GL_LIST_BIT) c.lists.base = f.list_base;

@@ -89,6 +89,9 @@ bool query_client_arrays(Context& c, GLenum pname, StateValue& out) {
         case GL_ELEMENT_ARRAY_BUFFER_BINDING: out.set_ints({c.buffers.element_array_buffer}); return true;
         case GL_RENDER_MODE: out.set_ints({c.select_feedback.mode == RenderMode::Select ? GL_SELECT : c.select_feedback.mode == RenderMode::Feedback ? GL_FEEDBACK : GL_RENDER}); return true;
         case GL_NAME_STACK_DEPTH: out.set_ints({c.select_feedback.name_depth}); return true;
+        case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS:
+            out.set_ints({c.framebuffer.accum.present ? 16 : 0}); return true;
+        case GL_ACCUM_CLEAR_VALUE: { const auto& v = c.color.accum_clear_value; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
         case GL_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.server.size())}); return true;
         case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set_ints({static_cast<long long>(c.attrib.client.size())}); return true;
         // Display lists (table 6.31).

@@ -44,6 +44,7 @@ OSMesaContext create(GLenum format, int depth_bits, int stencil_bits, int accum_
     c->depth_bits = c->gl->framebuffer.depth.bits();
     c->stencil_bits = c->gl->framebuffer.depth.stencil_bits();
     c->accum_bits = accum_bits > 0 ? 16 : 0;
+    c->gl->framebuffer.accum.present = accum_bits > 0;
     return c;
 }
 
@@ -111,6 +112,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GL
         cb.width = width;
         cb.height = height;
         gl.framebuffer.depth.resize(width, height);
+        gl.framebuffer.accum.resize(width, height);
     }
     ctx->type = type;
     if (!gl.ever_bound) {  // GL: the first binding sets viewport and scissor to the window size

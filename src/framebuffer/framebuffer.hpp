@@ -67,9 +67,24 @@ std::uint32_t quantize_depth_clear(DepthFormat format, double z);  // glClearDep
 std::uint8_t float_to_ubyte(float c);
 inline float ubyte_to_float(std::uint8_t v) { return static_cast<float>(v) * static_cast<float>(1.0 / 255.0); }
 
+// The accumulation buffer (GL 1.5 section 4.2.4): signed RGBA in [-1, 1] per pixel, top-down rows,
+// present when the context asked for accumulation bits.
+struct AccumBuffer {
+    bool present = false;
+    int width = 0, height = 0;
+    std::vector<float> rgba;
+    void resize(int w, int h) {
+        width = w;
+        height = h;
+        if (present) rgba.assign(static_cast<std::size_t>(w) * h * 4, 0.0f);
+    }
+    float* at(int x, int row) { return rgba.data() + (static_cast<std::size_t>(row) * width + x) * 4; }
+};
+
 struct Framebuffer {
     ColorBuffer color;
     DepthBuffer depth;
+    AccumBuffer accum;
     int width() const { return color.width; }
     int height() const { return color.height; }
 };

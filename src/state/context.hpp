@@ -77,6 +77,7 @@ struct DepthState {
 struct ColorState {
     std::array<float, 4> clear_value{0, 0, 0, 0};
     std::array<bool, 4> write_mask{true, true, true, true};
+    std::array<float, 4> accum_clear_value{0, 0, 0, 0};  // glClearAccum, clamped to [-1, 1]
     bool dither = true;  // accepted and ignored, as llvmpipe ignores it
 };
 

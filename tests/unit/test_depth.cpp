@@ -88,3 +88,41 @@ TEST_CASE("depth: glDepthMask(GL_FALSE) keeps the buffer; glDepthRange maps wind
     glReadPixels(1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);
     CHECK(d == doctest::Approx(0.5f).epsilon(1e-6));
 }
+
+TEST_CASE("accumulation buffer: load, accumulate, add, multiply and return (GL 1.5 section 4.2.4)") {
+    std::vector<std::uint8_t> pixels(8 * 8 * 4, 0);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 16, nullptr);
+    REQUIRE(ctx);
+    REQUIRE(OSMesaMakeCurrent(ctx, pixels.data(), GL_UNSIGNED_BYTE, 8, 8));
+    GLint bits = 0;
+    glGetIntegerv(GL_ACCUM_RED_BITS, &bits);
+    CHECK(bits == 16);
+    glClearAccum(0.25f, 0, 0, 0);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_ACCUM, 0.5f);  // a = 0.25 + 0.5 * (1, 0, 0, 1)
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_ACCUM, 0.25f);  // a = (0.75, 0, 0.25, 0.75)
+    glAccum(GL_ADD, 0.125f);   // (0.875, 0.125, 0.375, 0.875)
+    glAccum(GL_MULT, 0.5f);    // (0.4375, 0.0625, 0.1875, 0.4375)
+    glAccum(GL_RETURN, 2.0f);  // colour = 2a
+    const std::uint8_t* p = &pixels[(3 * 8 + 3) * 4];
+    CHECK(p[0] == fixpipe::float_to_ubyte(0.875f));
+    CHECK(p[1] == fixpipe::float_to_ubyte(0.125f));
+    CHECK(p[2] == fixpipe::float_to_ubyte(0.375f));
+    CHECK(p[3] == fixpipe::float_to_ubyte(0.875f));
+    glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE);  // RETURN honours the colour mask
+    glAccum(GL_LOAD, 1.0f);
+    glAccum(GL_MULT, 0.0f);
+    glAccum(GL_RETURN, 1.0f);
+    CHECK(p[0] == fixpipe::float_to_ubyte(0.875f));
+    CHECK(p[1] == 0);
+    glAccum(0x1234, 1.0f);
+    CHECK(glGetError() == GL_INVALID_ENUM);
+    OSMesaDestroyContext(ctx);
+    test::OffscreenContext none(4, 4);
+    glAccum(GL_LOAD, 1.0f);
+    CHECK(glGetError() == GL_INVALID_OPERATION);  // no accumulation buffer
+}
