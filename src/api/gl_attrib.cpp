@@ -78,6 +78,12 @@ GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask) {
     f.units = ctx->texture.unit;
     f.active_texture = ctx->active_texture;
     f.list_base = ctx->lists.base;
+    const EvaluatorState& e = ctx->eval;
+    f.map1_enabled = e.map1_enabled;
+    f.map2_enabled = e.map2_enabled;
+    f.auto_normal = e.auto_normal;
+    f.grid_un = e.grid_un; f.grid_vn = e.grid_vn;
+    f.grid_u1 = e.grid_u1; f.grid_u2 = e.grid_u2; f.grid_v1 = e.grid_v1; f.grid_v2 = e.grid_v2;
     save_enables(*ctx, f.enables);
     st.server.push_back(std::move(f));
 }
@@ -152,6 +158,16 @@ GLAPI void GLAPIENTRY glPopAttrib(void) {
         c.color.write_mask = f.color.write_mask;
     }
     if (m & GL_ACCUM_BUFFER_BIT) c.color.accum_clear_value = f.color.accum_clear_value;
+    if (m & (GL_EVAL_BIT | GL_ENABLE_BIT)) {  // the map enables and GL_AUTO_NORMAL belong to both
+        c.eval.map1_enabled = f.map1_enabled;
+        c.eval.map2_enabled = f.map2_enabled;
+        c.eval.auto_normal = f.auto_normal;
+    }
+    if (m & GL_EVAL_BIT) {
+        EvaluatorState& e = c.eval;
+        e.grid_un = f.grid_un; e.grid_vn = f.grid_vn;
+        e.grid_u1 = f.grid_u1; e.grid_u2 = f.grid_u2; e.grid_v1 = f.grid_v1; e.grid_v2 = f.grid_v2;
+    }
     if (m & GL_HINT_BIT) c.hints = f.hints;
     if (m & GL_SCISSOR_BIT) c.scissor = f.scissor;
     if (m & GL_LIST_BIT) c.lists.base = f.list_base;

@@ -123,6 +123,11 @@ struct AttribFrame {
     std::array<TextureUnitState, limits::kTextureUnits> units;
     int active_texture = 0;
     GLuint list_base = 0;
+    // GL_EVAL_BIT: map enables, GL_AUTO_NORMAL and the grids (not the maps' control points).
+    std::array<bool, static_cast<int>(MapTarget::Count)> map1_enabled{}, map2_enabled{};
+    bool auto_normal = false;
+    int grid_un = 1, grid_vn = 1;
+    float grid_u1 = 0, grid_u2 = 1, grid_v1 = 0, grid_v2 = 1;
     std::vector<bool> enables;  // kCapabilities, then kUnitCapabilities for each unit
 };
 

@@ -69,6 +69,13 @@ if(OSMESA_FOUND AND FIXPIPE_MESA_GLU_T_FOUND)
   add_test(NAME compare_program_sample
            COMMAND fixpipe-compare --program ${CMAKE_CURRENT_SOURCE_DIR}/programs/gradient_fan.c
                    --out ${CMAKE_CURRENT_BINARY_DIR}/program-sample -- 96 80)
+  # A GLUT program (the book's Listing 2.7 structure) through fixpipe-glut and fixpipe-glut-mesa.
+  if(TARGET fixpipe-glut AND TARGET fixpipe-glut-mesa)
+    add_test(NAME compare_program_glut
+             COMMAND fixpipe-compare --program ${PROJECT_SOURCE_DIR}/tests/glut/programs/listing27_heightplot.c
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/program-glut)
+    set_tests_properties(compare_program_glut PROPERTIES LABELS "scenes;mesa;glut" TIMEOUT 300)
+  endif()
   # The capture library against the program's own dump of its buffer (ARGB, row length > width,
   # Y_UP off): identical pixels on both libraries.
   add_test(NAME compare_program_capture_formats

@@ -79,3 +79,19 @@ TEST_CASE("attribute stack: depth limits and client attributes") {
     glPopClientAttrib();
     CHECK(glGetError() == GL_STACK_UNDERFLOW);
 }
+
+TEST_CASE("attribute stack: GL_EVAL_BIT restores map enables, GL_AUTO_NORMAL and the grid") {
+    fixpipe::test::OffscreenContext c(8, 8);
+    glEnable(GL_MAP2_VERTEX_3);
+    glMapGrid1f(7, 0.0f, 2.0f);
+    glPushAttrib(GL_EVAL_BIT);
+    glDisable(GL_MAP2_VERTEX_3);
+    glEnable(GL_AUTO_NORMAL);
+    glMapGrid1f(3, 1.0f, 5.0f);
+    glPopAttrib();
+    CHECK(glIsEnabled(GL_MAP2_VERTEX_3) == GL_TRUE);
+    CHECK(glIsEnabled(GL_AUTO_NORMAL) == GL_FALSE);
+    GLint n = 0;
+    glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &n);
+    CHECK(n == 7);
+}

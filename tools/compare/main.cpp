@@ -705,6 +705,27 @@ int run_program(const Options &o) {
   mesa_flags = split_words(pm.output);
   mesa_flags.push_back("-lm");
 
+  // A GLUT program links fixpipe's headless GLUT, built on each library (fixpipe-glut and
+  // fixpipe-glut-mesa), and writes its own PNG (FIXPIPE_GLUT_OUTPUT) instead of being captured.
+  std::string source_text;
+  {
+    std::ifstream in(abs_src);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    source_text = ss.str();
+  }
+  const bool glut = source_text.find("GL/glut.h") != std::string::npos;
+  if (glut) {
+    for (const std::string &dir : {o.lib_dir, o.lib_dir + "/glut"}) {
+      for (auto *flags : {&fp_flags, &mesa_flags}) {
+        flags->push_back("-L" + dir);
+        flags->push_back("-Wl,-rpath," + dir);
+      }
+    }
+    fp_flags.push_back("-lfixpipe-glut");
+    mesa_flags.push_back("-lfixpipe-glut-mesa");
+  }
+
   struct Side {
     std::string label, exe, png, dir;
     std::vector<std::string> flags;
@@ -733,8 +754,12 @@ int run_program(const Options &o) {
     std::vector<std::string> cmd = {s.exe};
     cmd.insert(cmd.end(), o.program_args.begin(), o.program_args.end());
     s.env.cwd = s.dir;
-    s.env.set_env.emplace_back("LD_PRELOAD", o.capture_lib);
-    s.env.set_env.emplace_back("FIXPIPE_CAPTURE_PNG", s.png);
+    if (glut) {
+      s.env.set_env.emplace_back("FIXPIPE_GLUT_OUTPUT", s.png);
+    } else {
+      s.env.set_env.emplace_back("LD_PRELOAD", o.capture_lib);
+      s.env.set_env.emplace_back("FIXPIPE_CAPTURE_PNG", s.png);
+    }
     ProcessResult r = run_process(cmd, s.env);
     if (!r.ok()) {
       std::cerr << "fixpipe-compare: the program built against " << s.label << " failed: " << r.describe()
