@@ -38,6 +38,16 @@ inline void error(Context* ctx, GLenum e) { ctx->record_error(e); }
         }                                                                                                   \
     } while (0)
 
+// For a compiled command that runs other GL commands when it executes (glEvalMesh, ...): while it
+// executes under GL_COMPILE_AND_EXECUTE, those inner commands must not be recorded a second time.
+struct ListRecordingPause {
+    Context* ctx;
+    ListRecordingPause() : ctx(current_context()) { if (ctx) ++ctx->lists.replay_depth; }
+    ~ListRecordingPause() { if (ctx) --ctx->lists.replay_depth; }
+    ListRecordingPause(const ListRecordingPause&) = delete;
+    ListRecordingPause& operator=(const ListRecordingPause&) = delete;
+};
+
 // Send the vertices collected by immediate mode down the pipeline (api/draw_dispatch.cpp).
 void flush_immediate(Context& ctx, bool final_flush);
 

@@ -2,6 +2,8 @@
 // commands they stand for (colour, normal, texture coordinates, then the vertex), without
 // changing the current values.
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "api/api_support.hpp"
 
@@ -154,6 +156,17 @@ void eval_coord2(float u, float v) {
 
 template <class T>
 void map1(GLenum target, T u1, T u2, GLint stride, GLint order, const T* points) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        // Compiled with a copy of the control points, repacked tightly (GL 1.5 section 5.4).
+        MapTarget t;
+        const int k = decode_map(target, GL_MAP1_COLOR_4, t) ? map_components(t) : 0;
+        auto copy = std::make_shared<std::vector<T>>();
+        if (points && k && order >= 1 && order <= limits::kMaxEvalOrder && stride >= k)
+            for (int i = 0; i < order; ++i) copy->insert(copy->end(), points + i * stride, points + i * stride + k);
+        // Invalid arguments are recorded as given, so that executing the list reports the error.
+        const GLint st = copy->empty() ? stride : k;
+        FIXPIPE_COMPILE_INTO_LIST(map1(target, u1, u2, st, order, copy->empty() ? nullptr : copy->data()));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     MapTarget t;
@@ -173,6 +186,19 @@ void map1(GLenum target, T u1, T u2, GLint stride, GLint order, const T* points)
 template <class T>
 void map2(GLenum target, T u1, T u2, GLint ustride, GLint uorder, T v1, T v2, GLint vstride, GLint vorder,
           const T* points) {
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        MapTarget t;
+        const int k = decode_map(target, GL_MAP2_COLOR_4, t) ? map_components(t) : 0;
+        auto copy = std::make_shared<std::vector<T>>();
+        const bool sane = points && k && uorder >= 1 && vorder >= 1 && uorder <= limits::kMaxEvalOrder &&
+                          vorder <= limits::kMaxEvalOrder && ustride >= k && vstride >= k;
+        if (sane)
+            for (int i = 0; i < uorder; ++i)
+                for (int j = 0; j < vorder; ++j)
+                    copy->insert(copy->end(), points + i * ustride + j * vstride, points + i * ustride + j * vstride + k);
+        const GLint vs = copy->empty() ? vstride : k, us = copy->empty() ? ustride : k * vorder;
+        FIXPIPE_COMPILE_INTO_LIST(map2(target, u1, u2, us, uorder, v1, v2, vs, vorder, copy->empty() ? nullptr : copy->data()));
+    }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     MapTarget t;
@@ -281,10 +307,14 @@ GLAPI void GLAPIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, 
 }
 
 GLAPI void GLAPIENTRY glEvalPoint1(GLint i) {
+    FIXPIPE_COMPILE_INTO_LIST(glEvalPoint1(i));
+    const fixpipe::api::ListRecordingPause inner_commands_not_recorded;
     Context* ctx = context();
     if (ctx) glEvalCoord1f(grid_u(ctx->eval, i));
 }
 GLAPI void GLAPIENTRY glEvalPoint2(GLint i, GLint j) {
+    FIXPIPE_COMPILE_INTO_LIST(glEvalPoint2(i, j));
+    const fixpipe::api::ListRecordingPause inner_commands_not_recorded;
     Context* ctx = context();
     if (ctx) glEvalCoord2f(grid_u(ctx->eval, i), grid_v(ctx->eval, j));
 }
@@ -292,6 +322,8 @@ GLAPI void GLAPIENTRY glEvalPoint2(GLint i, GLint j) {
 // glEvalMesh walks the grid as Mesa does: the parameter starts at u1 + i1*du and is advanced by
 // adding du (so it rounds like Mesa's), and filled meshes are triangle strips.
 GLAPI void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2) {
+    FIXPIPE_COMPILE_INTO_LIST(glEvalMesh1(mode, i1, i2));
+    const fixpipe::api::ListRecordingPause inner_commands_not_recorded;
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode != GL_POINT && mode != GL_LINE) return error(ctx, GL_INVALID_ENUM);
@@ -303,6 +335,8 @@ GLAPI void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2) {
 }
 
 GLAPI void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2) {
+    FIXPIPE_COMPILE_INTO_LIST(glEvalMesh2(mode, i1, i2, j1, j2));
+    const fixpipe::api::ListRecordingPause inner_commands_not_recorded;
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) return error(ctx, GL_INVALID_ENUM);

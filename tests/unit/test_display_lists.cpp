@@ -146,3 +146,26 @@ TEST_CASE("display lists: texture images, parameters and fragment state are comp
     CHECK(listed.pixels == direct.pixels);
     CHECK(glGetError() == GL_NO_ERROR);
 }
+
+TEST_CASE("display lists: glMap2 is compiled with a copy of its control points") {
+    fixpipe::test::OffscreenContext direct(24, 24, 0), listed(24, 24, 0);
+    GLfloat patch[2][2][3] = {{{-0.8f, -0.8f, 0}, {0.8f, -0.8f, 0}}, {{-0.8f, 0.8f, 0}, {0.8f, 0.8f, 0}}};
+    auto draw = [&] {
+        glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, &patch[0][0][0]);
+        glEnable(GL_MAP2_VERTEX_3);
+        glMapGrid2f(4, 0, 1, 4, 0, 1);
+        glEvalMesh2(GL_FILL, 0, 4, 0, 4);
+    };
+    OSMesaMakeCurrent(direct.ctx, direct.pixels.data(), GL_UNSIGNED_BYTE, 24, 24);
+    draw();
+    OSMesaMakeCurrent(listed.ctx, listed.pixels.data(), GL_UNSIGNED_BYTE, 24, 24);
+    glNewList(1, GL_COMPILE);
+    draw();
+    glEndList();
+    patch[0][0][0] = 5.0f;  // changing the array afterwards must not change the list
+    glCallList(1);
+    CHECK(listed.pixels == direct.pixels);
+    int lit = 0;
+    for (std::size_t i = 3; i < listed.pixels.size(); i += 4) lit += listed.pixels[i] != 0;
+    CHECK(lit > 100);
+}
