@@ -146,7 +146,8 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_LINE_WIDTH: out.set_floats({c.raster.line_width}); return true;
         case GL_POINT_SIZE_RANGE: case GL_LINE_WIDTH_RANGE: out.set_floats({1.0, 255.0}); return true;
         case GL_ALIASED_POINT_SIZE_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: out.set_floats({1.0, 255.0}); return true;
-        case GL_POINT_SIZE_GRANULARITY: case GL_LINE_WIDTH_GRANULARITY: out.set_floats({0.1}); return true;
+        // Stored as a float, as Mesa does, so glGetDoublev reports the float 0.1f exactly.
+        case GL_POINT_SIZE_GRANULARITY: case GL_LINE_WIDTH_GRANULARITY: out.set_floats({static_cast<double>(0.1f)}); return true;
         // Pixel operations
         case GL_DEPTH_FUNC: out.set_ints({compare_enum(c.depth.func)}); return true;
         case GL_DEPTH_WRITEMASK: out.set_bool(c.depth.write_mask); return true;
@@ -259,6 +260,26 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_INDEX_MODE: out.set_bool(false); return true;
         case GL_DOUBLEBUFFER: case GL_STEREO: out.set_bool(false); return true;
         case GL_AUX_BUFFERS: out.set_ints({0}); return true;
+        case GL_INDEX_BITS: out.set_ints({0}); return true;  // RGBA only
+        case GL_SAMPLE_BUFFERS: case GL_SAMPLES: out.set_ints({0}); return true;  // no multisample buffers
+        // One single-buffered colour buffer: it is both the draw and the read buffer (table 6.21, 6.26).
+        case GL_DRAW_BUFFER: case GL_READ_BUFFER: out.set_ints({GL_FRONT}); return true;
+        // No compressed internal formats are supported (GL 1.5 section 3.8.3; Mesa reports 12).
+        case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out.set_ints({0}); return true;
+        case GL_COMPRESSED_TEXTURE_FORMATS: out.count = 0; return true;
+        // Evaluator grids (table 6.24). fixpipe keeps one u grid for glMapGrid1 and glMapGrid2.
+        case GL_MAP1_GRID_DOMAIN: out.set_floats({c.eval.grid_u1, c.eval.grid_u2}); return true;
+        case GL_MAP2_GRID_DOMAIN: out.set_floats({c.eval.grid_u1, c.eval.grid_u2, c.eval.grid_v1, c.eval.grid_v2}); return true;
+        case GL_MAP1_GRID_SEGMENTS: out.set_ints({c.eval.grid_un}); return true;
+        case GL_MAP2_GRID_SEGMENTS: out.set_ints({c.eval.grid_un, c.eval.grid_vn}); return true;
+        // Selection and feedback buffers (table 6.31).
+        case GL_SELECTION_BUFFER_SIZE: out.set_ints({c.select_feedback.select_size}); return true;
+        case GL_FEEDBACK_BUFFER_SIZE: out.set_ints({c.select_feedback.feedback_size}); return true;
+        case GL_FEEDBACK_BUFFER_TYPE: {
+            static constexpr GLenum kTypes[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_COLOR_TEXTURE};
+            out.set_ints({kTypes[static_cast<int>(c.select_feedback.feedback_type)]});
+            return true;
+        }
         // Implementation limits (as Mesa reports them)
         case GL_MAX_MODELVIEW_STACK_DEPTH: out.set_ints({limits::kModelviewStackDepth}); return true;
         case GL_MAX_PROJECTION_STACK_DEPTH: out.set_ints({limits::kProjectionStackDepth}); return true;

@@ -31,7 +31,7 @@ struct SelectFeedbackState {
     GLsizei feedback_size = 0;
     GLsizei feedback_count = 0;
     bool feedback_overflow = false;
-    FeedbackType feedback_type = FeedbackType::Xyz;
+    FeedbackType feedback_type = FeedbackType::Xy;  // GL_2D initially (GL 1.5 table 6.31)
     int framebuffer_height = 0;  // feedback reports GL window coordinates (y up)
 
     // A primitive (after clipping and culling) reached the rasterizer.

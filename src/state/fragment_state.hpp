@@ -48,8 +48,8 @@ struct AlphaTestState {
 struct StencilFace {
     CompareFunc func = CompareFunc::Always;
     int ref = 0;
-    std::uint32_t value_mask = 0xFFFFFFFFu;
-    std::uint32_t write_mask = 0xFFFFFFFFu;
+    std::uint32_t value_mask = 0xFFu;  // all ones in the 8 stencil bits, as Mesa reports it
+    std::uint32_t write_mask = 0xFFu;
     StencilOp fail = StencilOp::Keep, zfail = StencilOp::Keep, zpass = StencilOp::Keep;
 };
 

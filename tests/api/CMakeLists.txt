@@ -4,7 +4,7 @@
 # a second time against them as <name>-mesa, so that every expectation is also proven on Mesa (run
 # with llvmpipe and the CPU capabilities the reference images use). Both builds use fixpipe's
 # headers, which also checks that their constants match Mesa's binaries.
-set(FIXPIPE_API_PROGRAMS api_end_to_end api_errors api_glu api_matrices api_select_feedback)
+set(FIXPIPE_API_PROGRAMS api_end_to_end api_errors api_glu api_matrices api_select_feedback api_queries)
 
 pkg_check_modules(GLU IMPORTED_TARGET glu)
 set(FIXPIPE_MESA_TEST_ENV GALLIUM_DRIVER=llvmpipe GALLIUM_OVERRIDE_CPU_CAPS=sse4.1)

@@ -7,7 +7,7 @@
 #include <string.h>
 
 static const struct fp_scene *const fp_tables[] = {fp_scenes_primitives, fp_scenes_pipeline,
-                                                         fp_scenes_lighting, fp_scenes_legacy
+                                                         fp_scenes_lighting, fp_scenes_legacy, fp_scenes_shapes
 #ifdef FIXPIPE_SCENES_FRAGMENT /* scenes_fragment.c (issue 6): defined where that file is compiled in */
                                                          , fp_scenes_fragment
 #endif

@@ -54,5 +54,6 @@ extern const struct fp_scene fp_scenes_lighting[]; /* scenes_lighting.c (issue 4
 extern const struct fp_scene fp_scenes_fragment[]; /* scenes_fragment.c (issue 6) */
 extern const struct fp_scene fp_scenes_texture[];  /* scenes_texture.c (issue 5) */
 extern const struct fp_scene fp_scenes_legacy[];   /* scenes_legacy.c (issue 7) */
+extern const struct fp_scene fp_scenes_shapes[];   /* scenes_shapes.c (issue 7) */
 
 #endif

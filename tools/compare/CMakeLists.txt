@@ -11,6 +11,7 @@ set(FIXPIPE_SCENE_SOURCES
   ${FIXPIPE_SCENES_DIR}/scenes_pipeline.c
   ${FIXPIPE_SCENES_DIR}/scenes_lighting.c
   ${FIXPIPE_SCENES_DIR}/scenes_legacy.c
+  ${FIXPIPE_SCENES_DIR}/scenes_shapes.c
   ${FIXPIPE_SCENES_DIR}/scenes_fragment.c
   ${FIXPIPE_SCENES_DIR}/scenes_texture.c)
 # Scene tables leave trailing fields (stencil_bits) to their zero default on purpose.
