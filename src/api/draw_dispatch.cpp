@@ -47,6 +47,9 @@ PrimitiveState primitive_state(Context& ctx) {
             s.varyings.add(kVaryingSecondary, 4);
             s.fragment.color_sum = true;
         }
+    } else if (ctx.color_sum_enabled) {  // GL_COLOR_SUM: the current/array secondary colour
+        s.varyings.add(kVaryingSecondary, 4);
+        s.fragment.color_sum = true;
     }
     s.flat_shading = ctx.raster.shade_model == ShadeModel::Flat;
     s.front_face_ccw = ctx.raster.front_face_ccw;

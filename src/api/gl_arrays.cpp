@@ -105,6 +105,7 @@ void array_element(Context& ctx, long long i) {
     if (ar.normal.enabled && fetch(ctx, ar.normal, i, true, v, kDefault4)) glNormal3fv(v);
     if (ar.fog_coord.enabled && fetch(ctx, ar.fog_coord, i, false, v, kDefault4)) glFogCoordf(v[0]);
     if (ar.color.enabled && fetch(ctx, ar.color, i, true, v, kColorDefault)) glColor4fv(v);
+    if (ar.secondary_color.enabled && fetch(ctx, ar.secondary_color, i, true, v, kColorDefault)) glSecondaryColor3fv(v);
     if (ar.vertex.enabled && fetch(ctx, ar.vertex, i, false, v, kDefault4)) glVertex4fv(v);
 }
 

@@ -22,7 +22,7 @@ constexpr GLenum kCapabilities[] = {
     GL_LIGHT6, GL_LIGHT7, GL_BLEND, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_FOG, GL_COLOR_MATERIAL, GL_POLYGON_OFFSET_FILL,
     GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT, GL_COLOR_LOGIC_OP, GL_LINE_STIPPLE, GL_POLYGON_STIPPLE,
     GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 1, GL_CLIP_PLANE0 + 2, GL_CLIP_PLANE0 + 3, GL_CLIP_PLANE0 + 4,
-    GL_CLIP_PLANE0 + 5, GL_CLIP_PLANE0 + 6, GL_CLIP_PLANE0 + 7};
+    GL_CLIP_PLANE0 + 5, GL_CLIP_PLANE0 + 6, GL_CLIP_PLANE0 + 7, GL_COLOR_SUM, GL_AUTO_NORMAL};
 constexpr GLenum kUnitCapabilities[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
                                         GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
 
@@ -83,6 +83,7 @@ GLAPI void GLAPIENTRY glPushAttrib(GLbitfield mask) {
     f.map2_enabled = e.map2_enabled;
     f.auto_normal = e.auto_normal;
     f.grid_un = e.grid_un; f.grid_vn = e.grid_vn;
+    f.grid1_un = e.grid1_un; f.grid1_u1 = e.grid1_u1; f.grid1_u2 = e.grid1_u2;
     f.grid_u1 = e.grid_u1; f.grid_u2 = e.grid_u2; f.grid_v1 = e.grid_v1; f.grid_v2 = e.grid_v2;
     save_enables(*ctx, f.enables);
     st.server.push_back(std::move(f));
@@ -166,6 +167,7 @@ GLAPI void GLAPIENTRY glPopAttrib(void) {
     if (m & GL_EVAL_BIT) {
         EvaluatorState& e = c.eval;
         e.grid_un = f.grid_un; e.grid_vn = f.grid_vn;
+        e.grid1_un = f.grid1_un; e.grid1_u1 = f.grid1_u1; e.grid1_u2 = f.grid1_u2;
         e.grid_u1 = f.grid_u1; e.grid_u2 = f.grid_u2; e.grid_v1 = f.grid_v1; e.grid_v2 = f.grid_v2;
     }
     if (m & GL_HINT_BIT) c.hints = f.hints;

@@ -224,6 +224,8 @@ float grid_du(const EvaluatorState& e) { return (e.grid_u2 - e.grid_u1) / static
 float grid_dv(const EvaluatorState& e) { return (e.grid_v2 - e.grid_v1) / static_cast<float>(e.grid_vn); }
 float grid_u(const EvaluatorState& e, int i) { return e.grid_u1 + static_cast<float>(i) * grid_du(e); }
 float grid_v(const EvaluatorState& e, int j) { return e.grid_v1 + static_cast<float>(j) * grid_dv(e); }
+float grid1_du(const EvaluatorState& e) { return (e.grid1_u2 - e.grid1_u1) / static_cast<float>(e.grid1_un); }
+float grid1_u(const EvaluatorState& e, int i) { return e.grid1_u1 + static_cast<float>(i) * grid1_du(e); }
 
 template <class T>
 void get_map(GLenum target, GLenum query, T* v) {
@@ -288,9 +290,9 @@ GLAPI void GLAPIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (un < 1) return error(ctx, GL_INVALID_VALUE);
-    ctx->eval.grid_un = un;
-    ctx->eval.grid_u1 = u1;
-    ctx->eval.grid_u2 = u2;
+    ctx->eval.grid1_un = un;
+    ctx->eval.grid1_u1 = u1;
+    ctx->eval.grid1_u2 = u2;
 }
 GLAPI void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2) { glMapGrid1f(un, static_cast<GLfloat>(u1), static_cast<GLfloat>(u2)); }
 GLAPI void GLAPIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2) {
@@ -310,7 +312,7 @@ GLAPI void GLAPIENTRY glEvalPoint1(GLint i) {
     FIXPIPE_COMPILE_INTO_LIST(glEvalPoint1(i));
     const fixpipe::api::ListRecordingPause inner_commands_not_recorded;
     Context* ctx = context();
-    if (ctx) glEvalCoord1f(grid_u(ctx->eval, i));
+    if (ctx) glEvalCoord1f(grid1_u(ctx->eval, i));
 }
 GLAPI void GLAPIENTRY glEvalPoint2(GLint i, GLint j) {
     FIXPIPE_COMPILE_INTO_LIST(glEvalPoint2(i, j));
@@ -327,9 +329,9 @@ GLAPI void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (mode != GL_POINT && mode != GL_LINE) return error(ctx, GL_INVALID_ENUM);
-    const float du = grid_du(ctx->eval);
+    const float du = grid1_du(ctx->eval);
     glBegin(mode == GL_POINT ? GL_POINTS : GL_LINE_STRIP);
-    float u = grid_u(ctx->eval, i1);
+    float u = grid1_u(ctx->eval, i1);
     for (GLint i = i1; i <= i2; ++i, u += du) glEvalCoord1f(u);
     glEnd();
 }

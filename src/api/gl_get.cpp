@@ -126,6 +126,7 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_CURRENT_NORMAL: out.set_floats({c.current.normal[0], c.current.normal[1], c.current.normal[2]}, StateValue::Kind::Normalized); return true;
         case GL_CURRENT_TEXTURE_COORDS: { const auto& t = c.current.texcoord[c.active_texture]; out.set_floats({t[0], t[1], t[2], t[3]}); return true; }
         case GL_EDGE_FLAG: out.set_bool(c.current.edge_flag); return true;
+        case GL_CURRENT_SECONDARY_COLOR: { const auto& v = c.current.secondary_color; out.set_floats({v[0], v[1], v[2], v[3]}, StateValue::Kind::Normalized); return true; }
         // Rasterization
         case GL_SHADE_MODEL: out.set_ints({c.raster.shade_model == ShadeModel::Flat ? GL_FLAT : GL_SMOOTH}); return true;
         // Lighting (table 6.10; lights and materials are glGetLight / glGetMaterial)
@@ -268,9 +269,9 @@ bool query(Context& c, GLenum pname, StateValue& out) {
         case GL_NUM_COMPRESSED_TEXTURE_FORMATS: out.set_ints({0}); return true;
         case GL_COMPRESSED_TEXTURE_FORMATS: out.count = 0; return true;
         // Evaluator grids (table 6.24). fixpipe keeps one u grid for glMapGrid1 and glMapGrid2.
-        case GL_MAP1_GRID_DOMAIN: out.set_floats({c.eval.grid_u1, c.eval.grid_u2}); return true;
+        case GL_MAP1_GRID_DOMAIN: out.set_floats({c.eval.grid1_u1, c.eval.grid1_u2}); return true;
         case GL_MAP2_GRID_DOMAIN: out.set_floats({c.eval.grid_u1, c.eval.grid_u2, c.eval.grid_v1, c.eval.grid_v2}); return true;
-        case GL_MAP1_GRID_SEGMENTS: out.set_ints({c.eval.grid_un}); return true;
+        case GL_MAP1_GRID_SEGMENTS: out.set_ints({c.eval.grid1_un}); return true;
         case GL_MAP2_GRID_SEGMENTS: out.set_ints({c.eval.grid_un, c.eval.grid_vn}); return true;
         // Selection and feedback buffers (table 6.31).
         case GL_SELECTION_BUFFER_SIZE: out.set_ints({c.select_feedback.select_size}); return true;

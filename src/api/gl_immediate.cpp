@@ -42,6 +42,7 @@ void emit_vertex(float x, float y, float z, float w) {
     im.batch.push_back(SubmittedVertex{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag});
     im.batch.back().material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
     im.batch.back().fog_coord = ctx->fragment_ops.current_fog_coord;
+    im.batch.back().secondary_color = cur.secondary_color;
     if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
 }
 
@@ -229,5 +230,27 @@ FIXPIPE_RECT(i, GLint)
 FIXPIPE_RECT(f, GLfloat)
 FIXPIPE_RECT(d, GLdouble)
 #undef FIXPIPE_RECT
+
+// glSecondaryColor3{b,s,i,f,d,ub,us,ui}[v] (GL 1.4): the current secondary colour, added to the
+// primary colour by the colour sum when GL_COLOR_SUM is on and lighting is off.
+static void set_secondary(float r, float g, float b) {
+    FIXPIPE_COMPILE_INTO_LIST(set_secondary(r, g, b));
+    if (Context* ctx = context()) {
+        ctx->current.secondary_color = {r, g, b, 1.0f};
+        if (ctx->immediate.inside_begin_end) ctx->immediate.per_vertex_slots |= 0xFu << kVaryingSecondary;
+    }
+}
+#define FIXPIPE_SECONDARY(suffix, T)                                                                          \
+    GLAPI void GLAPIENTRY glSecondaryColor3##suffix(T r, T g, T b) { set_secondary(to_float(r), to_float(g), to_float(b)); } \
+    GLAPI void GLAPIENTRY glSecondaryColor3##suffix##v(const T* v) { if (v) glSecondaryColor3##suffix(v[0], v[1], v[2]); }
+FIXPIPE_SECONDARY(b, GLbyte)
+FIXPIPE_SECONDARY(s, GLshort)
+FIXPIPE_SECONDARY(i, GLint)
+FIXPIPE_SECONDARY(f, GLfloat)
+FIXPIPE_SECONDARY(d, GLdouble)
+FIXPIPE_SECONDARY(ub, GLubyte)
+FIXPIPE_SECONDARY(us, GLushort)
+FIXPIPE_SECONDARY(ui, GLuint)
+#undef FIXPIPE_SECONDARY
 
 }  // extern "C"

@@ -46,6 +46,7 @@ bool* capability(Context& ctx, GLenum cap) {
         case GL_CLIP_PLANE0 + 4: case GL_CLIP_PLANE0 + 5: case GL_CLIP_PLANE0 + 6: case GL_CLIP_PLANE0 + 7:
             return &ctx.fragment_ops.clip.enabled[cap - GL_CLIP_PLANE0];
         case GL_AUTO_NORMAL: return &ctx.eval.auto_normal;
+        case GL_COLOR_SUM: return &ctx.color_sum_enabled;
         default:
             // Evaluator maps: GL_MAP1_COLOR_4 .. GL_MAP1_VERTEX_4 and the MAP2 range.
             if (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) return &ctx.eval.map1_enabled[cap - GL_MAP1_COLOR_4];

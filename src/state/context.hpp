@@ -52,6 +52,7 @@ struct CurrentAttributes {
     std::array<float, 3> normal{0, 0, 1};
     std::array<std::array<float, 4>, limits::kTextureUnits> texcoord{{{0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}, {0, 0, 0, 1}}};
     bool edge_flag = true;
+    std::array<float, 4> secondary_color{0, 0, 0, 1};  // glSecondaryColor (GL 1.4)
 };
 
 struct RasterState {
@@ -128,6 +129,8 @@ struct AttribFrame {
     bool auto_normal = false;
     int grid_un = 1, grid_vn = 1;
     float grid_u1 = 0, grid_u2 = 1, grid_v1 = 0, grid_v2 = 1;
+    int grid1_un = 1;
+    float grid1_u1 = 0, grid1_u2 = 1;
     std::vector<bool> enables;  // kCapabilities, then kUnitCapabilities for each unit
 };
 
@@ -174,6 +177,7 @@ struct Context {
     PixelStoreState pack, unpack;
 
     // State a later feature will use, recorded now so glEnable/glIsEnabled round-trip.
+    bool color_sum_enabled = false;  // GL_COLOR_SUM (GL 1.4)
     bool lighting_enabled = false, blend_enabled = false,
          alpha_test_enabled = false, stencil_test_enabled = false, fog_enabled = false, color_material_enabled = false,
          polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;

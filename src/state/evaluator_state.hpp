@@ -45,8 +45,10 @@ struct EvaluatorState {
     std::array<bool, static_cast<int>(MapTarget::Count)> map1_enabled{}, map2_enabled{};
     bool auto_normal = false;
     // glMapGrid1 / glMapGrid2.
-    int grid_un = 1, grid_vn = 1;
+    int grid_un = 1, grid_vn = 1;  // glMapGrid2
     float grid_u1 = 0, grid_u2 = 1, grid_v1 = 0, grid_v2 = 1;
+    int grid1_un = 1;  // glMapGrid1: a grid of its own, as GL keeps it
+    float grid1_u1 = 0, grid1_u2 = 1;
 
     EvaluatorState() {
         // GL 1.5 table 6.26: default maps hold the current-value defaults, order 1.

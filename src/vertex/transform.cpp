@@ -41,7 +41,7 @@ void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std:
 
         // Colour (section 2.14): unlit, the current colour clamped to [0, 1].
         for (int c = 0; c < 4; ++c) v.varying[kVaryingColor + c] = clamp01(s.color[c]);
-        for (int c = 0; c < 4; ++c) v.varying[kVaryingSecondary + c] = 0.0f;
+        for (int c = 0; c < 4; ++c) v.varying[kVaryingSecondary + c] = clamp01(s.secondary_color[c]);
         for (int c = 0; c < 8; ++c) v.back_color[c] = v.varying[c];
         // Lit (section 2.14.1, vertex/lighting.cpp): primary and secondary colour of both faces.
         if (state.lighting) {

@@ -18,6 +18,7 @@ struct SubmittedVertex {
     std::array<std::array<float, 4>, limits::kTextureUnits> texcoord;
     bool edge_flag;
     float fog_coord = 0.0f;  // glFogCoord's current value at this vertex
+    std::array<float, 4> secondary_color{0, 0, 0, 1};
     // Index into LightingState::vertex_materials when glMaterial was called inside glBegin/glEnd.
     std::uint32_t material = 0;
 };

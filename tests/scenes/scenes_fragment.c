@@ -504,10 +504,14 @@ static void draw_pixel_rectangles(int w, int h) {
   glPixelTransferf(GL_GREEN_BIAS, 0.0f);
   glColor3f(1.0f, 0.8f, 0.2f);
   glRasterPos2f(8.3f, 120.7f);
+  /* The glyph is 2 bytes per row, tightly packed: unpack alignment 1 (with the default 4, GL reads
+     64 bytes from the 32-byte array). */
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (int k = 0; k < 12; ++k) {
     glBitmap(14, 16, 1.5f, 2.0f, 9.25f, 0.5f, glyph);
     if (k == 5) glColor3f(0.2f, 1.0f, 0.9f);
   }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glColor3f(1.0f, 1.0f, 1.0f);
   glWindowPos2i(10, 230);
   glBitmap(16, 16, 0.0f, 0.0f, 20.0f, 0.0f, glyph);

@@ -95,3 +95,26 @@ TEST_CASE("attribute stack: GL_EVAL_BIT restores map enables, GL_AUTO_NORMAL and
     glGetIntegerv(GL_MAP1_GRID_SEGMENTS, &n);
     CHECK(n == 7);
 }
+
+TEST_CASE("evaluators: glMapGrid1 and glMapGrid2 keep separate grids; GL_COLOR_SUM adds the secondary colour") {
+    fixpipe::test::OffscreenContext c(8, 8);
+    glMapGrid1f(5, 0.0f, 1.0f);
+    glMapGrid2f(9, 2.0f, 3.0f, 4, 0.0f, 1.0f);
+    GLint n[2] = {0, 0};
+    glGetIntegerv(GL_MAP1_GRID_SEGMENTS, n);
+    CHECK(n[0] == 5);
+    float d[2];
+    glGetFloatv(GL_MAP1_GRID_DOMAIN, d);
+    CHECK(d[1] == 1.0f);
+    glGetIntegerv(GL_MAP2_GRID_SEGMENTS, n);
+    CHECK(n[0] == 9);
+    CHECK(n[1] == 4);
+    // Colour sum (values checked against Mesa: 0.25 + 0.5 -> 191, 0 + 0.25 -> 64).
+    glEnable(GL_COLOR_SUM);
+    glColor3f(0.25f, 0.0f, 0.5f);
+    glSecondaryColor3f(0.5f, 0.25f, 0.75f);
+    glRectf(-1, -1, 1, 1);
+    CHECK(c.at(4, 4)[0] == 191);
+    CHECK(c.at(4, 4)[1] == 64);
+    CHECK(c.at(4, 4)[2] == 255);
+}
