@@ -200,6 +200,12 @@ std::string output_path() {
     std::remove(tmp.c_str());
     fatal("cannot rename %s to %s: %s", tmp.c_str(), path.c_str(), std::strerror(e));
   }
+  // Release every window's context (sub-windows included) before the process ends.
+  for (Window &win : g().windows)
+    if (win.ctx) {
+      OSMesaDestroyContext(win.ctx);
+      win.ctx = nullptr;
+    }
   std::exit(0);
 }
 
