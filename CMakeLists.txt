@@ -27,6 +27,7 @@ include(GNUInstallDirs)
 find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the tracer's JSON output (src/trace) and its tests
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 add_library(fixpipe_stb INTERFACE)
 target_include_directories(fixpipe_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})

@@ -8,12 +8,23 @@ file(GLOB FIXPIPE_STAGE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/primitive/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/raster/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fragment/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/framebuffer/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/framebuffer/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp)
+
+# The tracer's HTML stepper page, compiled in as bytes (re-generated when the template changes).
+set(FIXPIPE_STEPPER_TEMPLATE ${CMAKE_CURRENT_SOURCE_DIR}/trace/stepper_template.html)
+set(FIXPIPE_STEPPER_CPP ${CMAKE_CURRENT_BINARY_DIR}/stepper_html.cpp)
+add_custom_command(OUTPUT ${FIXPIPE_STEPPER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${FIXPIPE_STEPPER_TEMPLATE} -DOUTPUT=${FIXPIPE_STEPPER_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedStepper.cmake
+  DEPENDS ${FIXPIPE_STEPPER_TEMPLATE} ${PROJECT_SOURCE_DIR}/cmake/EmbedStepper.cmake
+  COMMENT "Embedding the HTML stepper template")
+list(APPEND FIXPIPE_STAGE_SOURCES ${FIXPIPE_STEPPER_CPP})
 
 add_library(fixpipe_core OBJECT ${FIXPIPE_STAGE_SOURCES})
 target_include_directories(fixpipe_core
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(fixpipe_core PUBLIC glm::glm)
+target_link_libraries(fixpipe_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json fixpipe_stb)
 target_compile_definitions(fixpipe_core PUBLIC GL_GLEXT_PROTOTYPES PRIVATE FIXPIPE_VERSION_STRING="${PROJECT_VERSION}")
 
 add_library(fixpipe SHARED $<TARGET_OBJECTS:fixpipe_core>)

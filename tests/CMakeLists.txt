@@ -4,7 +4,7 @@ include(doctest)
 # Unit tests of the stages (C++, against the internals).
 file(GLOB FIXPIPE_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(fixpipe-unit-tests ${FIXPIPE_UNIT_TESTS})
-target_link_libraries(fixpipe-unit-tests PRIVATE fixpipe_internal doctest::doctest)
+target_link_libraries(fixpipe-unit-tests PRIVATE fixpipe_internal doctest::doctest nlohmann_json::nlohmann_json)
 # Export the GL entry points from the executable, as libfixpipe.so does, so that
 # OSMesaGetProcAddress (a dynamic-symbol lookup) finds them in the statically linked tests too.
 set_target_properties(fixpipe-unit-tests PROPERTIES ENABLE_EXPORTS ON)

@@ -5,6 +5,8 @@
 
 #include <GL/gl.h>
 
+#include <limits>
+
 #include "state/context.hpp"
 
 namespace fixpipe::api {
@@ -24,6 +26,17 @@ inline Context* context_outside_begin_end() {
 }
 
 inline void error(Context* ctx, GLenum e) { ctx->record_error(e); }
+
+// A floating-point GL argument as an integer (an enum, level, shift, list name): truncated towards
+// zero, NaN gives 0 and values beyond T's range saturate; a plain cast is undefined behaviour there
+// (found by the gl_stream fuzzer, docs/robustness.md).
+template <typename T>
+inline T saturating_cast(double v) {
+    if (!(v == v)) return 0;
+    if (v <= static_cast<double>(std::numeric_limits<T>::min())) return std::numeric_limits<T>::min();
+    if (v >= static_cast<double>(std::numeric_limits<T>::max())) return std::numeric_limits<T>::max();
+    return static_cast<T>(v);
+}
 
 // Display-list compilation (GL 1.5 section 5.4), placed first in every command that lists compile:
 // while glNewList is open, the call is recorded with its arguments (copied now: pass copies of
@@ -50,5 +63,12 @@ struct ListRecordingPause {
 
 // Send the vertices collected by immediate mode down the pipeline (api/draw_dispatch.cpp).
 void flush_immediate(Context& ctx, bool final_flush);
+
+// The tracer (api/gl_trace.cpp): start the FIXPIPE_TRACE trace of a context being made current,
+// write and drop a context's trace, and tell it of framebuffer writes outside the fragment
+// pipeline (glClear, glDrawPixels, ...). All are no-ops for untraced contexts.
+void start_environment_trace(Context& ctx);
+void finish_trace(Context& ctx);
+void note_framebuffer_write(Context& ctx, const char* what);
 
 }  // namespace fixpipe::api

@@ -6,6 +6,7 @@
 #include "primitive/assembly.hpp"
 #include "api/fragment_dispatch.hpp"
 #include "api/gl_texture.hpp"
+#include "trace/trace_recorder.hpp"
 #include "vertex/transform.hpp"
 
 namespace fixpipe::api {
@@ -142,7 +143,8 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     static thread_local LightingSetup lighting;
     static thread_local std::vector<PipelineVertex> processed;
-    run_vertex_stage(vertex_stage_state(ctx, lighting), batch, processed);
+    const VertexStageState vs = vertex_stage_state(ctx, lighting);
+    run_vertex_stage(vs, batch, processed);
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);
@@ -150,7 +152,15 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
         ctx.select_feedback.framebuffer_height = ctx.framebuffer.height();
         ps.select_feedback = &ctx.select_feedback;
     }
+    // Tracing (src/trace): decided here, once per batch.
+    trace::TraceRecorder* recorder = ctx.trace && ctx.trace->active() && !ps.select_feedback ? ctx.trace.get() : nullptr;
+    if (recorder) {
+        recorder->begin_batch(ctx.framebuffer, batch, processed, vs, mode, ctx.immediate.continuing, ctx.immediate.indexed);
+        ps.trace = recorder;
+        ps.framebuffer = &ctx.framebuffer;
+    }
     assemble_and_draw(ps, mode, processed);
+    if (recorder) recorder->end_batch(ctx.framebuffer);
 }
 
 }  // namespace
@@ -178,6 +188,7 @@ void flush_immediate(Context& ctx, bool final_flush) {
         run_pipeline(ctx, mode, im.batch);
         im.batch.clear();
         im.loop_continued = false;
+        im.continuing = false;
         return;
     }
     VertexBatch next;
@@ -189,6 +200,7 @@ void flush_immediate(Context& ctx, bool final_flush) {
     }
     im.batch.resize(flush_count);
     run_pipeline(ctx, im.mode == PrimitiveMode::LineLoop ? PrimitiveMode::LineStrip : im.mode, im.batch);
+    im.continuing = true;  // the next batch belongs to the same draw
     im.batch.swap(next);
 }
 

@@ -13,6 +13,7 @@
 using namespace fixpipe;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace {
 
@@ -148,7 +149,7 @@ void fog(GLenum pname, const float* v, int count) {
     FogState& f = ctx->fragment_ops.fog;
     switch (pname) {
         case GL_FOG_MODE: {
-            const GLenum m = static_cast<GLenum>(v[0]);
+            const GLenum m = static_cast<GLenum>(saturating_cast<long long>(v[0]));
             if (m == GL_LINEAR) f.mode = FogMode::Linear;
             else if (m == GL_EXP) f.mode = FogMode::Exp;
             else if (m == GL_EXP2) f.mode = FogMode::Exp2;
@@ -163,7 +164,7 @@ void fog(GLenum pname, const float* v, int count) {
         case GL_FOG_END: f.end = v[0]; return;
         case GL_FOG_INDEX: return;  // colour-index mode only; accepted
         case GL_FOG_COORD_SRC: {
-            const GLenum m = static_cast<GLenum>(v[0]);
+            const GLenum m = static_cast<GLenum>(saturating_cast<long long>(v[0]));
             if (m == GL_FOG_COORD) f.source = FogSource::FogCoordinate;
             else if (m == GL_FRAGMENT_DEPTH) f.source = FogSource::FragmentDepth;
             else error(ctx, GL_INVALID_ENUM);

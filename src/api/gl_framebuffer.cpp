@@ -10,6 +10,7 @@
 using namespace fixpipe;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::note_framebuffer_write;
 
 namespace {
 
@@ -79,6 +80,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     if (mask & GL_STENCIL_BUFFER_BIT)  // issue 6: the front write mask applies (fragment/tests.hpp)
         clear_stencil(fb.depth, r.x0, r.y0, r.x1, r.y1, static_cast<std::uint8_t>(ctx->fragment_ops.stencil.clear_value & 0xFF),
                       static_cast<std::uint8_t>(ctx->fragment_ops.stencil.front.write_mask & 0xFFu));
+    note_framebuffer_write(*ctx, "glClear");
 }
 
 GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
@@ -136,6 +138,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
                 }
             }
         }
+    if (op == GL_RETURN) note_framebuffer_write(*ctx, "glAccum(GL_RETURN)");
 }
 
 }  // extern "C"

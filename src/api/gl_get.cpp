@@ -10,6 +10,7 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace fixpipe::api {
 bool* capability(Context& ctx, GLenum cap);
@@ -365,7 +366,7 @@ GLAPI const GLubyte* GLAPIENTRY glGetString(GLenum name) {
                 "GL_ARB_vertex_buffer_object GL_ARB_window_pos GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate "
                 "GL_EXT_blend_minmax GL_EXT_blend_subtract GL_EXT_draw_range_elements GL_EXT_fog_coord "
                 "GL_EXT_multi_draw_arrays GL_EXT_separate_specular_color GL_EXT_stencil_wrap GL_EXT_texture_env_add GL_EXT_texture_env_combine "
-                "GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp";
+                "GL_FIXPIPE_trace GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp";  // GL_FIXPIPE_trace: <fixpipe/trace.h>
             break;
         default: error(ctx, GL_INVALID_ENUM); return nullptr;
     }
@@ -380,7 +381,7 @@ GLAPI void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
     get(pname, params, [](const StateValue& sv, double v) -> GLint {
         if (sv.kind == StateValue::Kind::Normalized) return normalized_to_int(v);
         if (sv.kind == StateValue::Kind::Float) return static_cast<GLint>(std::lround(v));
-        return static_cast<GLint>(v);
+        return saturating_cast<GLint>(v);
     });
 }
 

@@ -11,6 +11,7 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace fixpipe::api {
 
@@ -229,7 +230,7 @@ void set_light_model(GLenum pname, const float* p) {
         case GL_LIGHT_MODEL_LOCAL_VIEWER: l.local_viewer = p[0] != 0.0f; return;
         case GL_LIGHT_MODEL_TWO_SIDE: l.two_side = p[0] != 0.0f; return;
         case GL_LIGHT_MODEL_COLOR_CONTROL: {
-            const GLenum mode = static_cast<GLenum>(static_cast<GLint>(p[0]));
+            const GLenum mode = static_cast<GLenum>(saturating_cast<long long>(p[0]));
             if (mode == GL_SINGLE_COLOR) l.separate_specular = false;
             else if (mode == GL_SEPARATE_SPECULAR_COLOR) l.separate_specular = true;
             else error(ctx, GL_INVALID_ENUM);

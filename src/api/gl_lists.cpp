@@ -9,6 +9,7 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace {
 
@@ -32,7 +33,7 @@ bool list_name(GLenum type, const void* lists, GLsizei i, GLuint& out) {
         case GL_UNSIGNED_SHORT: { GLushort v; std::memcpy(&v, b + 2 * i, 2); out = v; return true; }
         case GL_INT: { GLint v; std::memcpy(&v, b + 4 * i, 4); out = static_cast<GLuint>(v); return true; }
         case GL_UNSIGNED_INT: { GLuint v; std::memcpy(&v, b + 4 * i, 4); out = v; return true; }
-        case GL_FLOAT: { GLfloat v; std::memcpy(&v, b + 4 * i, 4); out = static_cast<GLuint>(static_cast<GLint>(v)); return true; }
+        case GL_FLOAT: { GLfloat v; std::memcpy(&v, b + 4 * i, 4); out = static_cast<GLuint>(saturating_cast<GLint>(v)); return true; }
         case GL_2_BYTES: out = b[2 * i] * 256u + b[2 * i + 1]; return true;
         case GL_3_BYTES: out = (b[3 * i] * 256u + b[3 * i + 1]) * 256u + b[3 * i + 2]; return true;
         case GL_4_BYTES: out = ((b[4 * i] * 256u + b[4 * i + 1]) * 256u + b[4 * i + 2]) * 256u + b[4 * i + 3]; return true;

@@ -21,6 +21,8 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
+using fixpipe::api::note_framebuffer_write;
 
 namespace fixpipe::api {
 PrimitiveState pixel_primitive_state(Context& ctx);                    // draw_dispatch.cpp
@@ -157,7 +159,7 @@ void read_component(const std::uint8_t* p, GLenum type, bool swap, double& norma
         case GL_SHORT: { std::int16_t v; std::memcpy(&v, b, 2); integer = v; normalized = (2.0 * v + 1.0) / 65535.0; return; }
         case GL_UNSIGNED_INT: { std::uint32_t v; std::memcpy(&v, b, 4); integer = v; normalized = v / 4294967295.0; return; }
         case GL_INT: { std::int32_t v; std::memcpy(&v, b, 4); integer = v; normalized = (2.0 * v + 1.0) / 4294967295.0; return; }
-        case GL_FLOAT: { float v; std::memcpy(&v, b, 4); normalized = v; integer = static_cast<long long>(v); return; }
+        case GL_FLOAT: { float v; std::memcpy(&v, b, 4); normalized = v; integer = saturating_cast<long long>(v); return; }
         default: normalized = 0; integer = 0;
     }
 }
@@ -306,8 +308,8 @@ void pixel_transfer(GLenum pname, float v) {
         case GL_DEPTH_BIAS: pt.depth_bias = v; return;
         case GL_MAP_COLOR: pt.map_color = v != 0.0f; return;
         case GL_MAP_STENCIL: pt.map_stencil = v != 0.0f; return;
-        case GL_INDEX_SHIFT: pt.index_shift = static_cast<int>(v); return;
-        case GL_INDEX_OFFSET: pt.index_offset = static_cast<int>(v); return;
+        case GL_INDEX_SHIFT: pt.index_shift = saturating_cast<int>(v); return;
+        case GL_INDEX_OFFSET: pt.index_offset = saturating_cast<int>(v); return;
         default: return error(ctx, GL_INVALID_ENUM);
     }
 }
@@ -358,10 +360,15 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
     RasterPosState& rp = ctx->fragment_ops.raster_pos;
     if (!rp.valid) return;
-    if (bitmap && width > 0 && height > 0 && ctx->framebuffer.color.pixels) {
-        // The lower-left corner, as Mesa places it: floor(raster position + 1e-4 - origin).
-        const int x = static_cast<int>(std::floor(rp.window_gl[0] + 0.0001f - xorig));
-        const int y = static_cast<int>(std::floor(rp.window_gl[1] + 0.0001f - yorig));
+    // The lower-left corner, as Mesa places it: floor(raster position + 1e-4 - origin). A NaN,
+    // infinite or far-away corner draws nothing (converting it to int would be undefined behaviour;
+    // found by the gl_stream fuzzer, tests/fuzz/regressions/gl_stream/bitmap_nan_origin).
+    const float corner_x = std::floor(rp.window_gl[0] + 0.0001f - xorig);
+    const float corner_y = std::floor(rp.window_gl[1] + 0.0001f - yorig);
+    if (bitmap && width > 0 && height > 0 && ctx->framebuffer.color.pixels && std::fabs(corner_x) < 1e9f &&
+        std::fabs(corner_y) < 1e9f) {
+        const int x = static_cast<int>(corner_x);
+        const int y = static_cast<int>(corner_y);
         const PixelStoreState& u = ctx->unpack;
         const int row_pixels = u.row_length > 0 ? u.row_length : width;
         const std::size_t row_bytes =
@@ -382,6 +389,7 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
         im.height = height;
         im.coverage = coverage.data();
         draw_pixel_rectangle(d.target, x, y, 1.0f, 1.0f, im);
+        note_framebuffer_write(*ctx, "glBitmap");
     }
     rp.window_gl[0] += xmove;
     rp.window_gl[1] += ymove;
@@ -407,6 +415,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
     // Mesa rounds the raster position to the nearest pixel corner.
     draw_unpacked(*ctx, static_cast<int>(std::lround(rp.window_gl[0])), static_cast<int>(std::lround(rp.window_gl[1])),
                   width, height, f, img);
+    note_framebuffer_write(*ctx, "glDrawPixels");
 }
 
 GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type) {
@@ -426,21 +435,28 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         return error(ctx, GL_INVALID_OPERATION);
     const RasterPosState& rp = ctx->fragment_ops.raster_pos;
     if (!rp.valid || width == 0 || height == 0 || !fb.color.pixels) return;
-    // Read the whole source first (source and destination may overlap). Pixels outside the
-    // framebuffer produce no fragments... here they read as zero, the GL leaves them undefined.
-    const std::size_t n = static_cast<std::size_t>(width) * height;
+    // Read the whole source first (source and destination may overlap). Only the part of the source
+    // inside the framebuffer is read and drawn, at its place in the destination (copies from outside
+    // the window are undefined, GL 1.5 section 4.3.3; Mesa's st_CopyPixels clips the same way): a huge
+    // or far-away rectangle neither allocates width x height pixels nor overflows x + i (found by the
+    // gl_stream fuzzer, tests/fuzz/regressions/gl_stream/copy_pixels_huge).
+    const int W = fb.width(), H = fb.height();
+    const long long x0 = std::max<long long>(x, 0), y0 = std::max<long long>(y, 0);
+    const long long x1 = std::min<long long>(static_cast<long long>(x) + width, W);
+    const long long y1 = std::min<long long>(static_cast<long long>(y) + height, H);
+    if (x0 >= x1 || y0 >= y1) return;
+    const int cw = static_cast<int>(x1 - x0), ch = static_cast<int>(y1 - y0);
+    const std::size_t n = static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch);
     Unpacked img;
     const PixelTransferState& pt = ctx->fragment_ops.pixel;
     if (f.kind == Kind::Color) img.rgba.assign(n * 4, 0.0f);
     if (f.kind == Kind::Depth) img.depth.assign(n, 0.0f);
     if (f.kind == Kind::Stencil) img.stencil.assign(n, 0);
-    const int W = fb.width(), H = fb.height();
-    for (int j = 0; j < height; ++j)
-        for (int i = 0; i < width; ++i) {
-            const int sx = x + i, sy = y + j;
-            if (sx < 0 || sy < 0 || sx >= W || sy >= H) continue;
+    for (int j = 0; j < ch; ++j)
+        for (int i = 0; i < cw; ++i) {
+            const int sx = static_cast<int>(x0) + i, sy = static_cast<int>(y0) + j;
             const int row = H - 1 - sy;
-            const std::size_t o = static_cast<std::size_t>(j) * width + i;
+            const std::size_t o = static_cast<std::size_t>(j) * static_cast<std::size_t>(cw) + static_cast<std::size_t>(i);
             if (f.kind == Kind::Color) {
                 const std::uint8_t* p = fb.color.address(sx, row);
                 float rgba[4];
@@ -456,8 +472,11 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
                 img.stencil[o] = static_cast<std::uint8_t>(s & 0xFF);
             }
         }
-    draw_unpacked(*ctx, static_cast<int>(std::lround(rp.window_gl[0])), static_cast<int>(std::lround(rp.window_gl[1])),
-                  width, height, f, img);
+    const double dx = rp.window_gl[0] + static_cast<double>(x0 - x) * pt.zoom_x;
+    const double dy = rp.window_gl[1] + static_cast<double>(y0 - y) * pt.zoom_y;
+    if (!(std::fabs(dx) < 1e9 && std::fabs(dy) < 1e9)) return;  // far outside any window
+    draw_unpacked(*ctx, static_cast<int>(std::lround(dx)), static_cast<int>(std::lround(dy)), cw, ch, f, img);
+    note_framebuffer_write(*ctx, "glCopyPixels");
 }
 
 GLAPI void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor) {

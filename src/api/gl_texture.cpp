@@ -18,6 +18,7 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace fixpipe::api {
 
@@ -364,7 +365,7 @@ void tex_parameter(GLenum target_enum, GLenum pname, const double* values, int c
     if (!decode_target(target_enum, target, proxy) || proxy) return error(ctx, GL_INVALID_ENUM);
     TextureParams& p = target_object(*ctx, target, false).params;
     const double v = values[0];
-    const GLenum e = static_cast<GLenum>(static_cast<long long>(v));
+    const GLenum e = static_cast<GLenum>(saturating_cast<long long>(v));
     switch (pname) {
         case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: {
             TexWrap w;
@@ -394,11 +395,11 @@ void tex_parameter(GLenum target_enum, GLenum pname, const double* values, int c
         case GL_TEXTURE_LOD_BIAS: p.lod_bias = static_cast<float>(v); return;
         case GL_TEXTURE_BASE_LEVEL:
             if (v < 0) return error(ctx, GL_INVALID_VALUE);
-            p.base_level = static_cast<int>(v);
+            p.base_level = saturating_cast<int>(v);
             return;
         case GL_TEXTURE_MAX_LEVEL:
             if (v < 0) return error(ctx, GL_INVALID_VALUE);
-            p.max_level = static_cast<int>(v);
+            p.max_level = saturating_cast<int>(v);
             return;
         case GL_GENERATE_MIPMAP: p.generate_mipmap = v != 0; return;
         case GL_TEXTURE_PRIORITY: p.priority = std::clamp(static_cast<float>(v), 0.0f, 1.0f); return;
@@ -530,7 +531,7 @@ void tex_env(GLenum target, GLenum pname, const double* values, int count, bool 
     if (!ctx) return;
     TexEnvState& env = ctx->texture.unit[ctx->active_texture].env;
     const double v = values[0];
-    const GLenum e = static_cast<GLenum>(static_cast<long long>(v));
+    const GLenum e = static_cast<GLenum>(saturating_cast<long long>(v));
     if (target == GL_TEXTURE_FILTER_CONTROL) {
         if (pname != GL_TEXTURE_LOD_BIAS) return error(ctx, GL_INVALID_ENUM);
         env.lod_bias = static_cast<float>(v);
@@ -638,7 +639,7 @@ void tex_gen(GLenum coord, GLenum pname, const double* values, int count) {
     TexGenCoord& g = ctx->texture.unit[ctx->active_texture].gen[c];
     switch (pname) {
         case GL_TEXTURE_GEN_MODE: {
-            const GLenum m = static_cast<GLenum>(static_cast<long long>(values[0]));
+            const GLenum m = static_cast<GLenum>(saturating_cast<long long>(values[0]));
             switch (m) {
                 case GL_OBJECT_LINEAR: g.mode = TexGenMode::ObjectLinear; return;
                 case GL_EYE_LINEAR: g.mode = TexGenMode::EyeLinear; return;

@@ -81,14 +81,17 @@ int nearest_power(int v) {
 
 struct UnpackState { GLint alignment, row_length, skip_rows, skip_pixels, swap_bytes; };
 
-UnpackState read_unpack() {
-    UnpackState s;
+// The caller's unpack state; false when GL cannot report it (no current context, or inside
+// glBegin/glEnd): GLU must not guess a row layout then, the values would be uninitialized (found
+// by the gl_stream fuzzer, tests/fuzz/regressions/gl_stream/glu_mipmaps_unknown_unpack).
+bool read_unpack(UnpackState& s) {
+    s = UnpackState{0, 0, 0, 0, GL_FALSE};
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &s.alignment);
     glGetIntegerv(GL_UNPACK_ROW_LENGTH, &s.row_length);
     glGetIntegerv(GL_UNPACK_SKIP_ROWS, &s.skip_rows);
     glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &s.skip_pixels);
     glGetIntegerv(GL_UNPACK_SWAP_BYTES, &s.swap_bytes);
-    return s;
+    return s.alignment > 0;
 }
 
 void set_unpack(const UnpackState& s) {
@@ -279,7 +282,8 @@ void upload(GLenum target, bool two_d, GLint level, GLint internal_format, const
 // one with the generic scaler, uploaded as GL_UNSIGNED_SHORT.
 GLint build_1d(GLenum target, GLint internal_format, GLsizei width, GLenum format, GLenum type, const void* data,
                GLint max_size) {
-    const UnpackState saved = read_unpack();
+    UnpackState saved;
+    if (!read_unpack(saved)) return GLU_INVALID_OPERATION;
     std::vector<std::uint16_t> cur;
     int n = format_components(format);
     GLenum up_format = format;
@@ -326,7 +330,8 @@ GLint build_mipmaps(GLenum target, bool two_d, GLint internal_format, GLsizei wi
     if (!two_d) return build_1d(target, internal_format, width, format, type, data, max_size);
     int w = std::min(nearest_power(width), std::max(1, static_cast<int>(max_size)));
     int h = two_d ? std::min(nearest_power(height), std::max(1, static_cast<int>(max_size))) : 1;
-    const UnpackState saved = read_unpack();
+    UnpackState saved;
+    if (!read_unpack(saved)) return GLU_INVALID_OPERATION;
     Image8 im;
     GLenum up_format = format;
     if (type == GL_UNSIGNED_BYTE) {
@@ -400,17 +405,19 @@ GLAPI GLint GLAPIENTRY FIXPIPE_GLU_ENTRY(gluScaleImage)(GLenum format, GLsizei w
     if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0) return 0;
     if (typeIn != GL_UNSIGNED_BYTE || typeOut != GL_UNSIGNED_BYTE) return GLU_INVALID_ENUM;
     const int n = format_components(format);
-    const UnpackState ps = read_unpack();
+    UnpackState ps;
+    if (!read_unpack(ps)) return GLU_INVALID_OPERATION;
     const Image8 src8 = read_ubyte_image(ps, wIn, hIn, n, dataIn);
     std::vector<std::uint16_t> in(src8.data.size());
     for (std::size_t i = 0; i < in.size(); ++i) in[i] = static_cast<std::uint16_t>(src8.data[i] * 257);
     const std::vector<std::uint16_t> out = scale_ushort(in, wIn, hIn, n, wOut, hOut);
     // Pack with the caller's pack state.
-    GLint alignment = 4, row_length = 0, skip_rows = 0, skip_pixels = 0;
+    GLint alignment = 0, row_length = 0, skip_rows = 0, skip_pixels = 0;
     glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
     glGetIntegerv(GL_PACK_ROW_LENGTH, &row_length);
     glGetIntegerv(GL_PACK_SKIP_ROWS, &skip_rows);
     glGetIntegerv(GL_PACK_SKIP_PIXELS, &skip_pixels);
+    if (alignment <= 0) return GLU_INVALID_OPERATION;  // the pack state is unknown (as read_unpack)
     const std::size_t l = row_length > 0 ? static_cast<std::size_t>(row_length) : static_cast<std::size_t>(wOut);
     const std::size_t a = static_cast<std::size_t>(alignment);
     const std::size_t row = ((l * n + a - 1) / a) * a;

@@ -87,6 +87,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
 
 GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
     if (!ctx) return;
+    fixpipe::api::finish_trace(*ctx->gl);  // a traced context writes its trace now
     if (t_current == ctx) {
         t_current = nullptr;
         set_current_context(nullptr);
@@ -122,6 +123,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GL
     }
     t_current = ctx;
     set_current_context(&gl);
+    fixpipe::api::start_environment_trace(gl);  // FIXPIPE_TRACE: trace unmodified programs
     return GL_TRUE;
 }
 

@@ -32,11 +32,17 @@ struct FragmentColors {
     std::uint8_t rgba8[4][FragmentSpan::kMaxLength];
 };
 
-void process_fragments(const FragmentState& state, const FragmentSpan& span);
+// Runs the per-fragment operations on a span; returns the mask of the fragments written.
+std::uint64_t process_fragments(const FragmentState& state, const FragmentSpan& span);
+
+// The same for a one-pixel span, recording every stage's values in `probe` (the pixel tracer).
+struct FragmentProbe;  // fragment/fragment_probe.hpp
+void process_fragment_probed(const FragmentState& state, const FragmentSpan& one_pixel, FragmentProbe& probe);
 
 // The per-fragment stage as the rasterizer's sink.
 struct FragmentSink {
     const FragmentState* state;
+    static constexpr bool kTraced = false;
     void operator()(const FragmentSpan& span) const { process_fragments(*state, span); }
 };
 

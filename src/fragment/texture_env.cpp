@@ -1,5 +1,7 @@
 #include "fragment/texture_env.hpp"
 
+#include "fragment/fragment_probe.hpp"
+
 #include <algorithm>
 #include <bit>
 
@@ -213,10 +215,27 @@ Coord coord_at(const FragmentSpan& span, int slot, float x, float y) {
     return {s * rq, t * rq};
 }
 
+
+// The level-of-detail decision for the 2x2 quad whose left column is quad_x, in the span's row pair.
+QuadLod quad_lod(const TextureUnitStage& u, const FragmentSpan& span, int slot, int quad_x, float qy, float* rho2_out) {
+    float rho2 = 0.0f;
+    // Constant coordinates (planes without slope: flat or unchanging values) have no derivatives;
+    // otherwise difference the quad's pixels.
+    auto flat_plane = [&](int k) { return span.planes[k].dadx == 0.0f && span.planes[k].dady == 0.0f; };
+    if (span.planes && !(flat_plane(slot) && flat_plane(slot + 1) && flat_plane(slot + 3))) {
+        const float qx = static_cast<float>(quad_x);
+        const Coord tl = coord_at(span, slot, qx, qy), tr = coord_at(span, slot, qx + 1.0f, qy),
+                    bl = coord_at(span, slot, qx, qy + 1.0f);
+        rho2 = quad_rho2(u.sampler, tl.s, tl.t, tr.s, tr.t, bl.s, bl.t);
+    }
+    if (rho2_out) *rho2_out = rho2;
+    return select_lod(u.sampler, rho2);
+}
+
 }  // namespace
 
 void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::uint64_t mask,
-                     float rgba[4][FragmentSpan::kMaxLength]) {
+                     float rgba[4][FragmentSpan::kMaxLength], TexturingProbe* probe) {
     static thread_local float texel[limits::kTextureUnits][FragmentSpan::kMaxLength][4];
     for (int k = 0; k < stage.count; ++k) {
         const TextureUnitStage& u = stage.units[k];
@@ -224,6 +243,7 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
         const bool lod = sampler_needs_lod(u.sampler);
         int quad_x = -1;
         QuadLod q;
+        float rho2 = 0.0f;
         const float qy = static_cast<float>(span.row & ~1);
         for (std::uint64_t m = mask; m; m &= m - 1) {
             const int i = std::countr_zero(m);
@@ -231,21 +251,23 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
             const float sc = span.varying[slot][i] * rq, tc = span.varying[slot + 1][i] * rq;
             if (lod && ((span.x + i) & ~1) != quad_x) {
                 quad_x = (span.x + i) & ~1;
-                float rho2 = 0.0f;
-                // Constant coordinates (planes without slope: flat or unchanging values) have no
-                // derivatives; otherwise difference the quad's pixels.
-                auto flat_plane = [&](int k) { return span.planes[k].dadx == 0.0f && span.planes[k].dady == 0.0f; };
-                if (span.planes && !(flat_plane(slot) && flat_plane(slot + 1) && flat_plane(slot + 3))) {
-                    const float qx = static_cast<float>(quad_x);
-                    const Coord tl = coord_at(span, slot, qx, qy), tr = coord_at(span, slot, qx + 1.0f, qy),
-                                bl = coord_at(span, slot, qx, qy + 1.0f);
-                    rho2 = quad_rho2(u.sampler, tl.s, tl.t, tr.s, tr.t, bl.s, bl.t);
-                }
-                q = select_lod(u.sampler, rho2);
+                q = quad_lod(u, span, slot, quad_x, qy, &rho2);
             }
             sample_texture(u.sampler, sc, tc, q, texel[k][i]);
+            if (probe && i == 0) {  // the tracer's one-pixel span
+                TextureUnitProbe& p = probe->unit[k];
+                p.unit = u.unit;
+                for (int c = 0; c < 4; ++c) p.coord[c] = span.varying[slot + c][0];
+                p.s = sc;
+                p.t = tc;
+                p.has_lod = lod;
+                p.rho2 = rho2;
+                p.lod = q;
+                for (int c = 0; c < 4; ++c) p.texel[c] = texel[k][0][c];
+            }
         }
     }
+    if (probe) probe->count = stage.count;
     const float* units[limits::kTextureUnits] = {};
     for (std::uint64_t m = mask; m; m &= m - 1) {
         const int i = std::countr_zero(m);
@@ -257,8 +279,21 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
             float out[4];
             apply_combine(stage.units[k].env, texel[k][i], prev, primary, units, out);
             for (int c = 0; c < 4; ++c) prev[c] = out[c];
+            if (probe && i == 0) for (int c = 0; c < 4; ++c) probe->unit[k].env_result[c] = out[c];
         }
         for (int c = 0; c < 4; ++c) rgba[c][i] = prev[c];
+    }
+}
+
+void texture_levels(const TextureUnitStage& u, const FragmentSpan& span, std::uint64_t mask, float level[]) {
+    const int slot = kVaryingTexcoord + 4 * u.unit;
+    const float qy = static_cast<float>(span.row & ~1);
+    for (std::uint64_t m = mask; m; m &= m - 1) {
+        const int i = std::countr_zero(m);
+        if (!sampler_needs_lod(u.sampler)) { level[i] = static_cast<float>(u.sampler.first); continue; }
+        const QuadLod q = quad_lod(u, span, slot, (span.x + i) & ~1, qy, nullptr);
+        const float w = u.sampler.fixed_point ? static_cast<float>(q.weight8) / 256.0f : q.weight;
+        level[i] = static_cast<float>(q.level0) + (q.level1 != q.level0 ? w : 0.0f);
     }
 }
 

@@ -41,7 +41,14 @@ struct TextureStage {
 
 // Texturing of one span (GL 1.5 section 3.8): samples every unit and applies the environments in
 // unit order to rgba (float, initially the primary colour) for the fragments in mask.
+// `probe`, when given (the tracer's one-pixel spans), receives fragment 0's coordinates, level of
+// detail, texels and environment results.
+struct TexturingProbe;  // fragment/fragment_probe.hpp
 void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::uint64_t mask,
-                     float rgba[4][FragmentSpan::kMaxLength]);
+                     float rgba[4][FragmentSpan::kMaxLength], TexturingProbe* probe = nullptr);
+
+// The mipmap level (level0 + blend weight toward level1) each fragment of the span samples from
+// unit u: the tracer's mipmap-level image.
+void texture_levels(const TextureUnitStage& u, const FragmentSpan& span, std::uint64_t mask, float level[]);
 
 }  // namespace fixpipe

@@ -9,8 +9,9 @@ pkg_check_modules(MUPARSER REQUIRED IMPORTED_TARGET muparser)
 
 # The public API header, alone in a folder of its own: adding all of include/ would put fixpipe's
 # GL/glu.h and GL/osmesa.h in front of Mesa's for heightplot-mesa.
-configure_file(${PROJECT_SOURCE_DIR}/include/fixpipe/heightplot.hpp
-               ${CMAKE_CURRENT_BINARY_DIR}/api/fixpipe/heightplot.hpp COPYONLY)
+foreach(header heightplot.hpp trace.hpp trace.h)
+  configure_file(${PROJECT_SOURCE_DIR}/include/fixpipe/${header} ${CMAKE_CURRENT_BINARY_DIR}/api/fixpipe/${header} COPYONLY)
+endforeach()
 
 add_library(heightplot_core STATIC dataset.cpp sampler.cpp normals.cpp colormap.cpp camera.cpp options.cpp
                                    png_writer.cpp loaders.cpp job.cpp)

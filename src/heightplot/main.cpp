@@ -7,6 +7,7 @@
 #include "png_writer.hpp"
 
 #include <GL/gl.h>
+#include <fixpipe/trace.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -137,7 +138,18 @@ int run(const hp::Options &o) {
     }
     check_destination(o.output);
     hp::OffscreenContext context(job.width, job.height);
-    hp::write_png_atomically(render(context, job, job.camera), o.output, o.keep_alpha);
+    if (!o.tracing()) {
+        hp::write_png_atomically(render(context, job, job.camera), o.output, o.keep_alpha);
+        return 0;
+    }
+    // --trace / --step: the pipeline tracer of fixpipe, around exactly this one image.
+    fixpipe::trace::Session trace(hp::trace_spec(o));
+    if (!trace.active())
+        throw std::runtime_error("--trace: " + trace.message());
+    const hp::Image image = render(context, job, job.camera);
+    if (!trace.finish())
+        throw std::runtime_error("--trace: " + trace.message());
+    hp::write_png_atomically(image, o.output, o.keep_alpha);
     return 0;
 }
 

@@ -203,6 +203,13 @@ ParseOutcome parse_command_line(int argc, const char *const *argv, std::ostream 
     app.add_option("--frame-range", frame_range, "Only frames A..B-1 (A:B), for splitting a job across machines");
     app.add_option("--jobs", o.jobs, "Worker processes for --frames (default: all cores)");
     app.add_flag("--keep-alpha", o.keep_alpha, "Write RGBA (untouched pixels transparent) instead of RGB");
+    app.add_option("--trace", o.trace, "Trace the pipeline into FILE.json, FILE.html (a stepper) or FILE.txt, or give a "
+                                       "FIXPIPE_TRACE spec (out=FILE;pixel=X,Y;...); fixpipe only");
+    app.add_option("--trace-pixel", o.trace_pixels, "With --trace: record the history of pixel X,Y (GL window "
+                                                    "coordinates, origin bottom-left); repeatable");
+    app.add_option("--trace-limit", o.trace_limit, "With --trace: record at most N primitives (default 1000)");
+    app.add_option("--step", o.step, "Draw only the first K primitives (step through the picture being built)");
+    app.add_option("--step-fragments", o.step_fragments, "Let only the first K fragments through");
 
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
@@ -372,6 +379,21 @@ ParseOutcome parse_command_line(int argc, const char *const *argv, std::ostream 
             bad("--jobs", "must be 1..1024");
         if (o.frames > 0 && !o.figures_dir.empty())
             bad("--frames", "cannot be combined with --figures");
+        for (const std::string &p : o.trace_pixels) {
+            const auto xy = parse_numbers(p, 2);
+            if (!xy || (*xy)[0] < 0 || (*xy)[1] < 0 || (*xy)[0] != std::floor((*xy)[0]) || (*xy)[1] != std::floor((*xy)[1]))
+                bad("--trace-pixel", "expected X,Y with non-negative integers, got '" + p + "'");
+        }
+        if (!o.trace_pixels.empty() && o.trace.empty())
+            bad("--trace-pixel", "needs --trace FILE");
+        if (o.trace_limit < 0)
+            bad("--trace-limit", "must be positive");
+        if (app.count("--step") && o.step < 0)
+            bad("--step", "must be 0 or more primitives");
+        if (app.count("--step-fragments") && o.step_fragments < 0)
+            bad("--step-fragments", "must be 0 or more fragments");
+        if (o.tracing() && (o.frames > 0 || !o.figures_dir.empty()))
+            bad(o.trace.empty() ? "--step" : "--trace", "traces one image: cannot be combined with --frames or --figures");
     } catch (const CLI::CallForHelp &e) {
         app.exit(e, out, err);
         return {std::nullopt, 0};
@@ -380,6 +402,23 @@ ParseOutcome parse_command_line(int argc, const char *const *argv, std::ostream 
         return {std::nullopt, 2};
     }
     return {o, 0};
+}
+
+std::string trace_spec(const Options &o) {
+    if (!o.tracing())
+        return "";
+    std::string spec;
+    if (!o.trace.empty())
+        spec = o.trace.find('=') == std::string::npos ? "out=" + o.trace : o.trace;
+    for (const std::string &p : o.trace_pixels)
+        spec += ";pixel=" + p;
+    if (o.trace_limit > 0)
+        spec += ";limit=" + std::to_string(o.trace_limit);
+    if (o.step >= 0)
+        spec += ";step=" + std::to_string(o.step);
+    if (o.step_fragments >= 0)
+        spec += ";step_fragments=" + std::to_string(o.step_fragments);
+    return spec;
 }
 
 } // namespace fixpipe::heightplot

@@ -49,7 +49,18 @@ struct Options {
     std::optional<std::pair<int, int>> frame_range; // [A, B)
     int jobs = 0;                      // 0: all cores
     bool keep_alpha = false;
+
+    // The pipeline tracer (fixpipe only; docs/tracing.md).
+    std::string trace;                     // --trace FILE.json|.html|.txt, or a FIXPIPE_TRACE spec
+    std::vector<std::string> trace_pixels; // --trace-pixel X,Y (GL window coordinates)
+    long long trace_limit = 0;             // --trace-limit N (0: the tracer's default)
+    long long step = -1;                   // --step K: draw only the first K primitives
+    long long step_fragments = -1;         // --step-fragments K
+    bool tracing() const { return !trace.empty() || step >= 0 || step_fragments >= 0; }
 };
+
+// The tracer's spec (FIXPIPE_TRACE syntax) for the trace and step options; "" when not tracing.
+std::string trace_spec(const Options &o);
 
 struct ParseOutcome {
     std::optional<Options> options; // set when the program should run

@@ -5,6 +5,7 @@
 #include "raster/line_stipple.hpp"
 #include "raster/polygon_offset.hpp"
 #include "raster/smooth_line.hpp"
+#include "trace/trace_recorder.hpp"
 
 namespace fixpipe {
 
@@ -14,10 +15,21 @@ namespace {
 // polygon mode LINE (and its start vertex a point in mode POINT).
 constexpr unsigned kEdge01 = 1, kEdge12 = 2, kEdge20 = 4, kAllEdges = 7;
 
+// The fragment sink of a batch, and the sink for another FragmentState (polygon offset, stipple).
+FragmentSink sink_for(const FragmentSink&, const FragmentState* fs) { return FragmentSink{fs}; }
+trace::TracedFragmentSink sink_for(const trace::TracedFragmentSink& t, const FragmentState* fs) {
+    return trace::TracedFragmentSink{fs, t.recorder};
+}
+
+// Sink is FragmentSink, or TracedFragmentSink for traced batches: every tracing hook below is an
+// `if constexpr (kTraced)`, so the untraced instantiation has none of them.
+template <class Sink>
 class PrimitiveRasterizer {
+    static constexpr bool kTraced = Sink::kTraced;
+
 public:
-    PrimitiveRasterizer(const PrimitiveState& s, std::vector<PipelineVertex>& v)
-        : s_(s), v_(v), sink_{&s.fragment} {
+    PrimitiveRasterizer(const PrimitiveState& s, std::vector<PipelineVertex>& v, Sink sink)
+        : s_(s), v_(v), sink_(sink) {
         tri_.varyings = &s.varyings;
         tri_.two_sided = s.two_sided;
         tri_.constant_slots = s.constant_slots;
@@ -31,20 +43,53 @@ public:
     // Triangle (i0, i1, i2); its provoking vertex is always the third, i2, by construction of the
     // decompositions below. `edges` says which edges are polygon boundaries.
     void triangle(int i0, int i1, int i2, unsigned edges) {
+        if constexpr (kTraced) {
+            if (!sink_.recorder->begin_primitive(trace::PrimitiveKind::Triangle, i0, i1, i2, 2)) return;
+            triangle_stages(i0, i1, i2, edges);
+            sink_.recorder->end_primitive(*framebuffer_of(s_));
+        } else {
+            triangle_stages(i0, i1, i2, edges);
+        }
+    }
+    void line(int i0, int i1) {
+        if constexpr (kTraced) {
+            if (!sink_.recorder->begin_primitive(trace::PrimitiveKind::Line, i0, i1, i1, 1)) return;
+            line_stages(i0, i1);
+            sink_.recorder->end_primitive(*framebuffer_of(s_));
+        } else {
+            line_stages(i0, i1);
+        }
+    }
+    void point(int i) {
+        if constexpr (kTraced) {
+            if (!sink_.recorder->begin_primitive(trace::PrimitiveKind::Point, i, i, i, 0)) return;
+            point_stages(i);
+            sink_.recorder->end_primitive(*framebuffer_of(s_));
+        } else {
+            point_stages(i);
+        }
+    }
+
+private:
+    void reject(const char* why) {
+        if constexpr (kTraced) sink_.recorder->rejected(why);
+    }
+
+    void triangle_stages(int i0, int i1, int i2, unsigned edges) {
         PipelineVertex a = v_[i0], b = v_[i1], c = v_[i2];
         a.edge_flag = a.edge_flag && (edges & kEdge01);
         b.edge_flag = b.edge_flag && (edges & kEdge12);
         c.edge_flag = c.edge_flag && (edges & kEdge20);
         const std::uint8_t any = a.clip_mask | b.clip_mask | c.clip_mask;
-        if (any & kClipInvalid) return;
-        if (a.clip_mask & b.clip_mask & c.clip_mask) return;  // wholly outside one plane
+        if (any & kClipInvalid) return reject("a vertex has a non-finite clip coordinate or w = 0");
+        if (a.clip_mask & b.clip_mask & c.clip_mask) return reject("all vertices outside one clip plane");
         const PipelineVertex* flat = s_.flat_shading ? &v_[i2] : nullptr;
         // User clip planes (issue 6): bits kUserClipShift + i, clipped after the frustum planes.
         std::uint32_t user_any = 0;
         if (s_.frag_ops.clip.count) {
             const std::uint32_t ua = user_clip_mask(a, s_.frag_ops.clip), ub = user_clip_mask(b, s_.frag_ops.clip),
                                 uc = user_clip_mask(c, s_.frag_ops.clip);
-            if (ua & ub & uc) return;
+            if (ua & ub & uc) return reject("all vertices outside one user clip plane");
             user_any = ua | ub | uc;
         }
         if (!any && !user_any) {
@@ -54,17 +99,18 @@ public:
         ClippedPolygon poly;
         if (user_any) clip_triangle_user(a, b, c, any | user_any, s_.frag_ops.clip, s_.viewport, poly);
         else clip_triangle(a, b, c, any, s_.viewport, poly);
+        if constexpr (kTraced) sink_.recorder->clipped(a, b, c, any | user_any, poly.v, poly.count);
         // Fan from vertex 0 (the provoking vertex), in the order Mesa's clipper emits.
         for (int i = 2; i < poly.count; ++i)
             window_triangle(poly.v[i - 1], poly.v[i], poly.v[0], flat, i == 2, i == poly.count - 1);
     }
 
-    void line(int i0, int i1) {
+    void line_stages(int i0, int i1) {
         const PipelineVertex& a = v_[i0];
         const PipelineVertex& b = v_[i1];
         const std::uint8_t any = a.clip_mask | b.clip_mask;
-        if (any & kClipInvalid) return;
-        if (a.clip_mask & b.clip_mask) return;
+        if (any & kClipInvalid) return reject("a vertex has a non-finite clip coordinate or w = 0");
+        if (a.clip_mask & b.clip_mask) return reject("both vertices outside one clip plane");
         raster::LineOptions opt;
         opt.varyings = &s_.varyings;
         opt.flat = s_.flat_shading ? &b : nullptr;  // lines: the second vertex
@@ -73,7 +119,7 @@ public:
         std::uint32_t user_any = 0;
         if (s_.frag_ops.clip.count) {  // user clip planes (issue 6)
             const std::uint32_t ua = user_clip_mask(a, s_.frag_ops.clip), ub = user_clip_mask(b, s_.frag_ops.clip);
-            if (ua & ub) return;
+            if (ua & ub) return reject("both vertices outside one user clip plane");
             user_any = ua | ub;
         }
         if (!any && !user_any) {
@@ -81,16 +127,17 @@ public:
             return;
         }
         PipelineVertex ca, cb;
-        if (user_any ? clip_line_user(a, b, any | user_any, s_.frag_ops.clip, s_.viewport, ca, cb)
-                     : clip_line(a, b, s_.viewport, ca, cb)) {
-            draw_line(ca, cb, opt);
-        }
+        const bool kept = user_any ? clip_line_user(a, b, any | user_any, s_.frag_ops.clip, s_.viewport, ca, cb)
+                                   : clip_line(a, b, s_.viewport, ca, cb);
+        if constexpr (kTraced) sink_.recorder->clipped_line(a, b, any | user_any, kept, ca, cb);
+        if (kept) draw_line(ca, cb, opt);
     }
 
-    void point(int i) {
+    void point_stages(int i) {
         const PipelineVertex& v = v_[i];
-        if (v.clip_mask) return;  // a point outside the view volume is discarded whole
-        if (s_.frag_ops.clip.count && user_clip_mask(v, s_.frag_ops.clip)) return;  // or outside a user plane
+        if (v.clip_mask) return reject("outside the view volume (a point is discarded whole)");
+        if (s_.frag_ops.clip.count && user_clip_mask(v, s_.frag_ops.clip))
+            return reject("outside a user clip plane");
         raster::PointOptions opt;
         opt.varyings = &s_.varyings;
         opt.size = s_.point_size;
@@ -103,13 +150,13 @@ public:
         draw_point(v, opt);
     }
 
-private:
     // A triangle in window coordinates. first_in_fan / last_in_fan tell which of the fan's
     // closing edges are boundary edges of the clipped polygon (for unfilled modes).
     void window_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
                          const PipelineVertex* flat, bool first_in_fan, bool last_in_fan) {
         raster::TriangleOptions opt = tri_;
         opt.flat = flat;
+        if constexpr (kTraced) sink_.recorder->window_triangle(a, b, c, s_.clip_rect, opt);
         if (!unfilled_) {
             fill_triangle(a, b, c, opt);
             return;
@@ -165,6 +212,7 @@ private:
 
     void draw_point(const PipelineVertex& v, const raster::PointOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->point(v);  // GL_SELECT / GL_FEEDBACK
+        if constexpr (kTraced) sink_.recorder->window_line_or_point();
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
 
@@ -179,6 +227,7 @@ private:
     }
     void one_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->line(a, b, false);  // GL_SELECT / GL_FEEDBACK
+        if constexpr (kTraced) sink_.recorder->window_line_or_point();
         if (s_.frag_ops.line_smooth) raster::rasterize_smooth_line(a, b, s_.clip_rect, opt, sink_);  // GL_LINE_SMOOTH
         else raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
     }
@@ -199,7 +248,7 @@ private:
         }
         FragmentState fs = s_.fragment;
         fs.ops.polygon_stipple = ops.polygon_stipple;
-        const FragmentSink sink{&fs};
+        const Sink sink = sink_for(sink_, &fs);
         if (!ops.offset.fill) {
             raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink);
             return;
@@ -216,9 +265,11 @@ private:
         return out;
     }
 
+    static const Framebuffer* framebuffer_of(const PrimitiveState& s) { return s.framebuffer; }
+
     const PrimitiveState& s_;
     std::vector<PipelineVertex>& v_;
-    FragmentSink sink_;
+    Sink sink_;
     raster::TriangleOptions tri_;
     bool unfilled_ = false;
     int stipple_counter_ = 0;  // line stipple position along a strip (issue 6)
@@ -227,9 +278,8 @@ public:
     void reset_stipple() { stipple_counter_ = 0; }
 };
 
-}  // namespace
-
-void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineVertex>& v) {
+template <class Sink>
+void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineVertex>& v, Sink sink) {
     const int n = static_cast<int>(v.size());
     bool any_clipped = false;
     for (PipelineVertex& pv : v) {
@@ -237,7 +287,7 @@ void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<
         else any_clipped = true;
         if (s.frag_ops.clip.count && user_clip_mask(pv, s.frag_ops.clip)) any_clipped = true;  // user planes (issue 6)
     }
-    PrimitiveRasterizer r(s, v);
+    PrimitiveRasterizer<Sink> r(s, v, sink);
     // Quads: which diagonal (rules section 2).
     const bool direct_quads = !s.indexed && !s.flat_shading && !any_clipped && !r.unfilled();
 
@@ -305,6 +355,14 @@ void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<
             }
             break;
     }
+}
+
+}  // namespace
+
+void assemble_and_draw(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineVertex>& v) {
+    // The one tracing branch of a batch: a traced batch runs the instantiation with the hooks.
+    if (s.trace) assemble(s, mode, v, trace::TracedFragmentSink{&s.fragment, s.trace});
+    else assemble(s, mode, v, FragmentSink{&s.fragment});
 }
 
 }  // namespace fixpipe

@@ -17,6 +17,8 @@
 
 namespace fixpipe {
 
+namespace trace { class TraceRecorder; }
+
 // Everything the primitive and raster stages need, decoded once per batch.
 struct PrimitiveState {
     ViewportTransform viewport;
@@ -37,6 +39,9 @@ struct PrimitiveState {
     bool indexed = false;
     FragmentState fragment;
     PrimitiveOpsConfig frag_ops;  // issue 6: polygon offset, user clip planes, line/polygon stipple
+    // Tracing (src/trace): the recorder of a traced batch, else null; and the framebuffer it reads.
+    trace::TraceRecorder* trace = nullptr;
+    const Framebuffer* framebuffer = nullptr;
 };
 
 // Send vertices [0, count) of `vertices` (already through the vertex stage, window coordinates

@@ -6,10 +6,13 @@
 #include "raster/point_rules.hpp"
 #include "raster/smooth_point.hpp"
 
+#include "trace/trace_recorder.hpp"
+
 namespace fixpipe::raster {
 
+template <class Sink>
 void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip, const LineOptions& opt,
-                    const FragmentSink& sink) {
+                    const Sink& sink) {
     AliasedLineSetup setup;
     if (!setup_aliased_line(a.window[0], a.window[1], b.window[0], b.window[1], opt.width, setup)) return;
     const AttributePlane z_plane = line_attribute_plane(setup, a.window[2], b.window[2]);
@@ -37,7 +40,8 @@ void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const Pixe
     });
 }
 
-void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const FragmentSink& sink) {
+template <class Sink>
+void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const Sink& sink) {
     // GL_POINT_SMOOTH (issue 6): a hard-edged disc (raster/smooth_point.hpp).
     const PixelRect r = opt.smooth ? smooth_point_rect(v.window[0], v.window[1], opt.size)
                                    : aliased_point_rect(v.window[0], v.window[1], opt.size);
@@ -65,5 +69,11 @@ void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const Point
         }
     }
 }
+
+// The untraced and the traced sink (primitive/assembly.cpp).
+template void rasterize_line<FragmentSink>(const PipelineVertex&, const PipelineVertex&, const PixelRect&, const LineOptions&, const FragmentSink&);
+template void rasterize_line<trace::TracedFragmentSink>(const PipelineVertex&, const PipelineVertex&, const PixelRect&, const LineOptions&, const trace::TracedFragmentSink&);
+template void rasterize_point<FragmentSink>(const PipelineVertex&, const PixelRect&, const PointOptions&, const FragmentSink&);
+template void rasterize_point<trace::TracedFragmentSink>(const PipelineVertex&, const PixelRect&, const PointOptions&, const trace::TracedFragmentSink&);
 
 }  // namespace fixpipe::raster

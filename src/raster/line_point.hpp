@@ -17,8 +17,10 @@ struct LineOptions {
 
 // Window-space segment a -> b (the first pixel is drawn, the last is not, as the diamond-exit
 // rule says).
+// Sink: FragmentSink, or trace::TracedFragmentSink (instantiated in the .cpp file).
+template <class Sink>
 void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip, const LineOptions& opt,
-                    const FragmentSink& sink);
+                    const Sink& sink);
 
 struct PointOptions {
     const VaryingSet* varyings = nullptr;
@@ -28,6 +30,8 @@ struct PointOptions {
     bool smooth = false;  // GL_POINT_SMOOTH (issue 6, raster/smooth_point.hpp)
 };
 
-void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const FragmentSink& sink);
+// Sink: FragmentSink, or trace::TracedFragmentSink (instantiated in the .cpp file).
+template <class Sink>
+void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const Sink& sink);
 
 }  // namespace fixpipe::raster

@@ -5,14 +5,17 @@
 
 #include "raster/line_rules.hpp"
 
+#include "trace/trace_recorder.hpp"
+
 namespace fixpipe::raster {
 
 namespace {
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 }  // namespace
 
+template <class Sink>
 void rasterize_smooth_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip,
-                           const LineOptions& opt, const FragmentSink& sink) {
+                           const LineOptions& opt, const Sink& sink) {
     const float x0 = a.window[0], y0 = a.window[1], x1 = b.window[0], y1 = b.window[1];
     const float dx = x1 - x0, dy = y1 - y0;
     const float len = std::sqrt(dx * dx + dy * dy);
@@ -70,5 +73,9 @@ void rasterize_smooth_line(const PipelineVertex& a, const PipelineVertex& b, con
         }
     }
 }
+
+// The untraced and the traced sink (primitive/assembly.cpp).
+template void rasterize_smooth_line<FragmentSink>(const PipelineVertex&, const PipelineVertex&, const PixelRect&, const LineOptions&, const FragmentSink&);
+template void rasterize_smooth_line<trace::TracedFragmentSink>(const PipelineVertex&, const PipelineVertex&, const PixelRect&, const LineOptions&, const trace::TracedFragmentSink&);
 
 }  // namespace fixpipe::raster

@@ -14,7 +14,9 @@
 
 namespace fixpipe::raster {
 
+// Sink: FragmentSink, or trace::TracedFragmentSink (instantiated in the .cpp file).
+template <class Sink>
 void rasterize_smooth_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip,
-                           const LineOptions& opt, const FragmentSink& sink);
+                           const LineOptions& opt, const Sink& sink);
 
 }  // namespace fixpipe::raster

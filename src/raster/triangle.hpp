@@ -127,30 +127,54 @@ inline bool triangle_facing(std::int64_t area, const TriangleOptions& opt, bool&
     return true;
 }
 
-template <class Sink>
-void rasterize_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
-                        const PixelRect& clip, const TriangleOptions& opt, Sink&& sink) {
-    SnappedTriangle t = snap_triangle(a, b, c);
+// What triangle set-up decides before any pixel: the snapped, oriented vertices, the three edge
+// functions, facing, and the pixel bounds within the clip rectangle. The tracer reads the same.
+enum class TriangleFate : std::uint8_t { Rasterized, ZeroArea, Culled, NoPixels };
+struct TriangleSetup {
+    SnappedTriangle t;
+    const PipelineVertex* v[3];
+    EdgeFunction e[3];
     bool front = true;
-    if (!triangle_facing(t.area, opt, front)) return;
-    const PipelineVertex* v[3] = {&a, &b, &c};
+    std::int64_t bx0 = 0, bx1 = -1, by0 = 0, by1 = -1;  // inclusive pixel bounds, top-down rows
+};
+
+inline TriangleFate setup_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
+                                   const PixelRect& clip, const TriangleOptions& opt, TriangleSetup& ts) {
+    SnappedTriangle& t = ts.t;
+    t = snap_triangle(a, b, c);
+    if (t.area == 0) return TriangleFate::ZeroArea;
+    if (!triangle_facing(t.area, opt, ts.front)) return TriangleFate::Culled;
+    ts.v[0] = &a;
+    ts.v[1] = &b;
+    ts.v[2] = &c;
     if (t.area < 0) {  // llvmpipe keeps the last vertex and swaps the first two
-        std::swap(v[0], v[1]);
+        std::swap(ts.v[0], ts.v[1]);
         std::swap(t.X[0], t.X[1]);
         std::swap(t.Y[0], t.Y[1]);
     }
-
-    const EdgeFunction e0 = make_edge(t.X[0], t.Y[0], t.X[1], t.Y[1]);
-    const EdgeFunction e1 = make_edge(t.X[1], t.Y[1], t.X[2], t.Y[2]);
-    const EdgeFunction e2 = make_edge(t.X[2], t.Y[2], t.X[0], t.Y[0]);
+    ts.e[0] = make_edge(t.X[0], t.Y[0], t.X[1], t.Y[1]);
+    ts.e[1] = make_edge(t.X[1], t.Y[1], t.X[2], t.Y[2]);
+    ts.e[2] = make_edge(t.X[2], t.Y[2], t.X[0], t.Y[0]);
 
     const std::int64_t min_x = std::min({t.X[0], t.X[1], t.X[2]}), max_x = std::max({t.X[0], t.X[1], t.X[2]});
     const std::int64_t min_y = std::min({t.Y[0], t.Y[1], t.Y[2]}), max_y = std::max({t.Y[0], t.Y[1], t.Y[2]});
-    const std::int64_t bx0 = std::max<std::int64_t>(clip.x0, -floor_div(-min_x, 256));
-    const std::int64_t bx1 = std::min<std::int64_t>(clip.x1 - 1, floor_div(max_x, 256));
-    const std::int64_t by0 = std::max<std::int64_t>(clip.y0, -floor_div(-min_y, 256));
-    const std::int64_t by1 = std::min<std::int64_t>(clip.y1 - 1, floor_div(max_y, 256));
-    if (bx0 > bx1 || by0 > by1) return;
+    ts.bx0 = std::max<std::int64_t>(clip.x0, -floor_div(-min_x, 256));
+    ts.bx1 = std::min<std::int64_t>(clip.x1 - 1, floor_div(max_x, 256));
+    ts.by0 = std::max<std::int64_t>(clip.y0, -floor_div(-min_y, 256));
+    ts.by1 = std::min<std::int64_t>(clip.y1 - 1, floor_div(max_y, 256));
+    if (ts.bx0 > ts.bx1 || ts.by0 > ts.by1) return TriangleFate::NoPixels;
+    return TriangleFate::Rasterized;
+}
+
+template <class Sink>
+void rasterize_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
+                        const PixelRect& clip, const TriangleOptions& opt, Sink&& sink) {
+    TriangleSetup ts;
+    if (setup_triangle(a, b, c, clip, opt, ts) != TriangleFate::Rasterized) return;
+    const PipelineVertex* const* v = ts.v;
+    const bool front = ts.front;
+    const EdgeFunction &e0 = ts.e[0], &e1 = ts.e[1], &e2 = ts.e[2];
+    const std::int64_t bx0 = ts.bx0, bx1 = ts.bx1, by0 = ts.by0, by1 = ts.by1;
 
     // Attribute planes: z and 1/w linear in screen space; varyings premultiplied by 1/w.
     const PlaneSetup setup(*v[0], *v[1], *v[2]);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "framebuffer/framebuffer.hpp"
@@ -22,6 +23,8 @@
 #include "vertex/vertex_batch.hpp"
 
 namespace fixpipe {
+
+namespace trace { class TraceRecorder; }
 
 class MatrixStack {
 public:
@@ -102,6 +105,8 @@ struct ImmediateState {
     // an attribute that stays at its current value as a constant, which interpolates exactly;
     // only attributes given per vertex are interpolated.
     std::uint32_t per_vertex_slots = 0;
+    // A full batch was flushed in the middle of this glBegin/glEnd: the next batch continues the draw.
+    bool continuing = false;
 };
 
 // Attribute stack frames (GL 1.5 section 6.1.14): what glPushAttrib and glPushClientAttrib save;
@@ -206,6 +211,9 @@ struct Context {
     ColorFormat color_format;
     Framebuffer framebuffer;
     bool ever_bound = false;  // the first OSMesaMakeCurrent sets viewport and scissor
+
+    // The pipeline tracer (src/trace, docs/tracing.md), when this context is traced.
+    std::shared_ptr<trace::TraceRecorder> trace;
 };
 
 // The context current on this thread, or null.

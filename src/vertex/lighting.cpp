@@ -136,6 +136,7 @@ void prepare_lighting(const LightingState& st, const Matrix& mv, bool normalize,
     for (const LightSource& l : st.lights) {
         if (!l.enabled) continue;
         PreparedLight& p = out.lights[out.light_count++];
+        p.number = static_cast<int>(&l - st.lights.data());
         p.ambient = l.ambient;
         p.diffuse = l.diffuse;
         p.specular = l.specular;
@@ -189,6 +190,7 @@ namespace {
 struct LightTerms {
     float nl = 0.0f, nh = 0.0f;  // front-face dot products
     float factor = 1.0f;         // attenuation * spot
+    float attenuation = 1.0f, spot = 1.0f;  // the two parts of factor, for the tracer
     bool scaled = false;         // factor applies (positional light with attenuation or spot)
 };
 
@@ -199,7 +201,7 @@ struct FaceInputs {
 
 // One face's colours. sign: +1 front, -1 back (negated dot products).
 void light_face(const LightingSetup& s, const FaceInputs& face, const float color[4], const LightTerms* terms,
-                float sign, float primary[4], float secondary[4]) {
+                float sign, float primary[4], float secondary[4], LightingExplanation* why) {
     const Material& m = *face.material;
     const float* ambient = (face.tracked & kMatAmbient) ? color : m.ambient.data();
     const float* diffuse = (face.tracked & kMatDiffuse) ? color : m.diffuse.data();
@@ -210,6 +212,14 @@ void light_face(const LightingSetup& s, const FaceInputs& face, const float colo
     float col0[3], col1[3] = {0.0f, 0.0f, 0.0f};
     // Scene colour: emission + ambient material * light-model ambient.
     for (int c = 0; c < 3; ++c) col0[c] = s.model_ambient[c] * ambient[c] + emission[c];
+    if (why) {
+        for (int c = 0; c < 3; ++c) {
+            why->emission[c] = emission[c];
+            why->scene_ambient[c] = s.model_ambient[c] * ambient[c];
+        }
+        why->light_count = s.light_count;
+        why->shininess = shininess;
+    }
     float* spec_acc = s.separate_specular ? col1 : col0;
 
     for (int i = 0; i < s.light_count; ++i) {
@@ -233,6 +243,20 @@ void light_face(const LightingSetup& s, const FaceInputs& face, const float colo
             col0[c] = t.scaled ? lit_a * amb + col0[c] : amb + col0[c];
             col0[c] = lit_d * dif + col0[c];
             spec_acc[c] = lit_s * spe + spec_acc[c];
+            if (why) {
+                LightContribution& w = why->light[i];
+                w.ambient[c] = t.scaled ? lit_a * amb : amb;
+                w.diffuse[c] = lit_d * dif;
+                w.specular[c] = lit_s * spe;
+            }
+        }
+        if (why) {
+            LightContribution& w = why->light[i];
+            w.number = l.number;
+            w.n_dot_l = nl;
+            w.n_dot_h = nh;
+            w.attenuation = t.attenuation;
+            w.spot = t.spot;
         }
     }
     for (int c = 0; c < 3; ++c) {
@@ -246,9 +270,10 @@ void light_face(const LightingSetup& s, const FaceInputs& face, const float colo
 }  // namespace
 
 void shade_vertex(const LightingSetup& s, const float eye[4], const float normal[3], const float color[4],
-                  std::uint32_t material_index, LitColors& out) {
+                  std::uint32_t material_index, LitColors& out, LightingExplanation* why) {
     float n[3];
     transform_normal(s, normal, n);
+    if (why) for (int c = 0; c < 3; ++c) why->normal[c] = n[c];
 
     V3 pos{eye[0], eye[1], eye[2]};
     if (eye[3] != 1.0f && eye[3] != 0.0f) pos = {eye[0] / eye[3], eye[1] / eye[3], eye[2] / eye[3]};
@@ -270,12 +295,14 @@ void shade_vertex(const LightingSetup& s, const float eye[4], const float normal
                 const float sd = (-vp[0] * l.spot_direction[0] + -vp[1] * l.spot_direction[1]) + -vp[2] * l.spot_direction[2];
                 const float inside = l.cos_cutoff < sd ? 1.0f : 0.0f;
                 factor = inside * lighting_pow(std::fabs(sd), l.spot_exponent);
+                t.spot = factor;
                 t.scaled = true;
             }
             if (l.attenuated) {
                 const float d = 1.0f / r;
                 const float denom = (l.k0 * (r * d) + l.k1 * d) + l.k2 * (d * d);
                 const float att = 1.0f / denom;
+                t.attenuation = att;
                 factor = l.spot ? att * factor : att;
                 t.scaled = true;
             }
@@ -289,6 +316,7 @@ void shade_vertex(const LightingSetup& s, const float eye[4], const float normal
             if (l.spot) {
                 const float sd = (-vp[0] * l.spot_direction[0] + -vp[1] * l.spot_direction[1]) + -vp[2] * l.spot_direction[2];
                 t.factor = (l.cos_cutoff < sd ? 1.0f : 0.0f) * lighting_pow(std::fabs(sd), l.spot_exponent);
+                t.spot = t.factor;
                 t.scaled = true;
             }
             if (s.local_viewer) half = normalized(V3{vp[0] - eye_hat[0], vp[1] - eye_hat[1], vp[2] - eye_hat[2]});
@@ -300,10 +328,10 @@ void shade_vertex(const LightingSetup& s, const float eye[4], const float normal
 
     const MaterialPair& mat = s.vertex_materials ? (*s.vertex_materials)[material_index] : s.material;
     light_face(s, FaceInputs{&mat.front, s.color_material_front}, color, terms, 1.0f, out.front_primary,
-               out.front_secondary);
+               out.front_secondary, why);
     if (s.two_side)
         light_face(s, FaceInputs{&mat.back, s.color_material_back}, color, terms, -1.0f, out.back_primary,
-                   out.back_secondary);
+                   out.back_secondary, nullptr);
 }
 
 }  // namespace fixpipe

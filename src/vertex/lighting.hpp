@@ -16,6 +16,7 @@
 namespace fixpipe {
 
 struct PreparedLight {
+    int number = 0;                    // i of GL_LIGHTi
     Vec4 ambient, diffuse, specular;   // the light's colours
     bool positional = false;           // w != 0
     std::array<float, 3> position{};   // positional: P / w in eye coordinates
@@ -63,11 +64,27 @@ struct LitColors {
     float back_primary[4], back_secondary[4];  // only when two_side
 };
 
+// The terms of the front-face lighting equation for one vertex, for the tracer (src/trace):
+//   colour = emission + ambient_material * ambient_model
+//          + sum over lights of att * spot * (ambient + max(n.L, 0) diffuse + f (n.h)^s specular)
+struct LightContribution {
+    int number = 0;  // GL_LIGHT<number>
+    float n_dot_l = 0, n_dot_h = 0, attenuation = 1, spot = 1;
+    float ambient[3] = {0, 0, 0}, diffuse[3] = {0, 0, 0}, specular[3] = {0, 0, 0};  // after att * spot
+};
+struct LightingExplanation {
+    float normal[3] = {0, 0, 0};  // the normal the equation used (transformed, rescaled/normalized)
+    float emission[3] = {0, 0, 0}, scene_ambient[3] = {0, 0, 0};
+    float shininess = 0;
+    int light_count = 0;
+    LightContribution light[limits::kMaxLights];
+};
+
 // Light one vertex: eye-space position, object-space normal, the vertex's current colour, and the
 // index of its per-vertex material (ignored without per-vertex materials). Colours are clamped to
 // [0, 1]; without separate specular the secondary colours are zero.
 void shade_vertex(const LightingSetup& setup, const float eye[4], const float normal[3], const float color[4],
-                  std::uint32_t material_index, LitColors& out);
+                  std::uint32_t material_index, LitColors& out, LightingExplanation* why = nullptr);
 
 // The eye-space normal the lighting equation uses (transformed, rescaled, normalized), exposed for
 // tests.
