@@ -116,6 +116,7 @@ void TraceRecorder::resize(const Framebuffer& fb) {
 void TraceRecorder::begin_batch(const Framebuffer& fb, const VertexBatch& in, const std::vector<PipelineVertex>& processed,
                                 const VertexStageState& vs, PrimitiveMode mode, bool continues_draw, bool indexed) {
     resize(fb);
+    fb_ = &fb;
     if (!continues_draw || draw_ < 0) {
         ++draw_;
         batch_vertex_base_ = 0;
@@ -174,6 +175,7 @@ bool TraceRecorder::begin_primitive(PrimitiveKind kind, int i0, int i1, int i2, 
     if (config_.step >= 0 && id >= config_.step) return false;
     if (!draw_recorded_ || draws_.empty()) return true;
     if (recorded_primitives_ >= config_.limit) {
+        if (!capped_ && fb_) keep_tail_frame(*fb_);  // the picture as the last recorded primitive left it
         capped_ = true;
         return true;
     }
@@ -424,16 +426,20 @@ void TraceRecorder::framebuffer_changed(const Framebuffer& fb, const char* what)
 }
 
 void TraceRecorder::end_batch(const Framebuffer& fb) {
+    fb_ = nullptr;
     framebuffer_changed(fb, draw_recorded_ ? "changed by fragments not traced" : "unrecorded draw (outside draws=)");
     // The stepper's last frame: the framebuffer after the last recorded primitive (encoded when
-    // the trace is written).
-    if (draw_recorded_ && !draws_.empty() && !draws_.back().primitives.empty()) {
-        const long long last = draws_.back().primitives.back().id;
-        if (tail_primitive_ != last) {
-            tail_primitive_ = last;
-            tail_image_ = final_color_;
-        }
-    }
+    // the trace is written). A draw capped in the middle kept it when the cap was reached.
+    if (!capped_) keep_tail_frame(fb);
+}
+
+void TraceRecorder::keep_tail_frame(const Framebuffer& fb) {
+    if (!draw_recorded_ || draws_.empty() || draws_.back().primitives.empty()) return;
+    const long long last = draws_.back().primitives.back().id;
+    if (tail_primitive_ == last) return;
+    snapshot(fb);
+    tail_primitive_ = last;
+    tail_image_ = final_color_;
 }
 
 std::vector<TraceRecorder::Frame> TraceRecorder::frames() const {

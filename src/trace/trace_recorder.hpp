@@ -163,6 +163,7 @@ public:
 
 private:
     void snapshot(const Framebuffer& fb);
+    void keep_tail_frame(const Framebuffer& fb);
     void take_frame(const Framebuffer& fb, long long primitive);
     void resize(const Framebuffer& fb);
     VertexRecord vertex_record(int i) const;
@@ -175,6 +176,7 @@ private:
     int width_ = 0, height_ = 0;
 
     // The batch being drawn.
+    const Framebuffer* fb_ = nullptr;  // the framebuffer of the batch being drawn
     const VertexBatch* batch_in_ = nullptr;
     const std::vector<PipelineVertex>* batch_out_ = nullptr;
     VertexStageState vertex_state_;
