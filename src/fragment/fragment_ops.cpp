@@ -62,7 +62,8 @@ std::uint64_t run_fragment_ops(const FragmentState& s, const FragmentSpan& span,
     };
     if constexpr (Probe) {
         probe->z = span.z[0];
-        for (int c = 0; c < 4; ++c) probe->secondary[c] = span.varying[kVaryingSecondary + c][0];
+        if (s.color_sum)  // the secondary colour is interpolated only for the colour sum
+            for (int c = 0; c < 4; ++c) probe->secondary[c] = span.varying[kVaryingSecondary + c][0];
         record(probe->primary);
     }
     // Polygon stipple (3.5.2) removes fragments of filled polygons (fragment/stages.hpp).

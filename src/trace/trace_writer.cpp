@@ -260,7 +260,7 @@ Json history_json(const HistoryEntry& e) {
     Json frag;
     frag["facing"] = e.front_facing ? "front" : "back";
     frag["color"] = floats(f.primary, 4);
-    frag["secondary_color"] = floats(f.secondary, 4);
+    if (f.color_sum) frag["secondary_color"] = floats(f.secondary, 4);
     if (f.textured) {
         Json units = Json::array();
         for (int k = 0; k < f.texturing.count; ++k) {
@@ -587,8 +587,8 @@ std::string trace_text(const TraceRecorder& r) {
                     o << "    set-up       2A = (x0-x1)(y2-y0) - (x2-x0)(y0-y1) in 1/256 pixels: area " << rr.signed_area
                       << " pixels^2 -> " << (rr.front ? "front" : "back") << "-facing\n";
                     for (int k = 0; k < 3; ++k)
-                        o << "                 edge " << k << ": E(x, y) = " << rr.edges[k][0] << " + 256 (" << rr.edges[k][2]
-                          << " y - " << rr.edges[k][1] << " x) > 0 inside\n";
+                        o << "                 edge " << k << ": E(x, y) = c + 256 (dcdy y - dcdx x) > 0 inside, c = "
+                          << rr.edges[k][0] << ", dcdx = " << rr.edges[k][1] << ", dcdy = " << rr.edges[k][2] << "\n";
                 }
                 o << "    raster       " << rr.fate;
                 if (rr.has_bbox)
