@@ -23,3 +23,5 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)
 endif()
+add_subdirectory(trace_browser)  # the HTML stepper in headless Chromium (skips without node/chromium)
+add_subdirectory(trace)  # the tracer end to end: FIXPIPE_TRACE on unmodified programs, step mode
