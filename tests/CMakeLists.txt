@@ -25,3 +25,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
 endif()
 add_subdirectory(trace_browser)  # the HTML stepper in headless Chromium (skips without node/chromium)
 add_subdirectory(trace)  # the tracer end to end: FIXPIPE_TRACE on unmodified programs, step mode
+add_subdirectory(threads)  # rasterizer threads: identical output for 1, 2, 3 and 8 threads

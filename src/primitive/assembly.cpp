@@ -5,6 +5,8 @@
 #include "raster/line_stipple.hpp"
 #include "raster/polygon_offset.hpp"
 #include "raster/smooth_line.hpp"
+#include "raster/thread_pool.hpp"
+#include "raster/tile_queue.hpp"
 #include "trace/trace_recorder.hpp"
 
 namespace fixpipe {
@@ -93,7 +95,13 @@ private:
             user_any = ua | ub | uc;
         }
         if (!any && !user_any) {
-            window_triangle(a, b, c, flat, true, true);
+            if (!unfilled_) {  // edge flags do not matter: the batch's own vertices, which outlive a flush
+                stable_vertices_ = true;
+                window_triangle(v_[i0], v_[i1], v_[i2], flat, true, true);
+                stable_vertices_ = false;
+            } else {
+                window_triangle(a, b, c, flat, true, true);
+            }
             return;
         }
         ClippedPolygon poly;
@@ -212,6 +220,7 @@ private:
 
     void draw_point(const PipelineVertex& v, const raster::PointOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->point(v);  // GL_SELECT / GL_FEEDBACK
+        flush_queue();
         if constexpr (kTraced) sink_.recorder->window_line_or_point();
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
@@ -227,6 +236,7 @@ private:
     }
     void one_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->line(a, b, false);  // GL_SELECT / GL_FEEDBACK
+        flush_queue();
         if constexpr (kTraced) sink_.recorder->window_line_or_point();
         if (s_.frag_ops.line_smooth) raster::rasterize_smooth_line(a, b, s_.clip_rect, opt, sink_);  // GL_LINE_SMOOTH
         else raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
@@ -243,19 +253,33 @@ private:
         }
         const PrimitiveOpsConfig& ops = s_.frag_ops;
         if (!ops.offset.fill && !ops.polygon_stipple) {
-            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_);
+            emit_triangle(a, b, c, opt, &s_.fragment, true);
             return;
         }
         FragmentState fs = s_.fragment;
         fs.ops.polygon_stipple = ops.polygon_stipple;
-        const Sink sink = sink_for(sink_, &fs);
-        if (!ops.offset.fill) {
-            raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink);
-            return;
-        }
         // Filled triangles: the offset is added to each fragment's z before the clamp (rules section 4).
-        fs.ops.z_offset = raster::fill_offset(a, b, c, ops.offset);
-        raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink);
+        if (ops.offset.fill) fs.ops.z_offset = raster::fill_offset(a, b, c, ops.offset);
+        emit_triangle(a, b, c, opt, &fs, false);
+    }
+
+    // To the rasterizer: at once, or through the batch's tile queue (raster/tile_queue.hpp) when
+    // it has one. `fs_stable`: fs outlives the batch (else the queue keeps a copy).
+    void emit_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
+                       const raster::TriangleOptions& opt, const FragmentState* fs, bool fs_stable) {
+        if constexpr (!kTraced) {
+            if (queue_) {
+                queue_->push(a, b, c, stable_vertices_, opt, fs_stable ? fs : queue_->keep(*fs));
+                return;
+            }
+        }
+        raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_for(sink_, fs));
+    }
+
+    // Lines and points are drawn at once: what the queue holds is drawn first, to keep the order.
+    void flush_queue() {
+        if constexpr (!kTraced)
+            if (queue_ && !queue_->empty()) queue_->flush();
     }
 
     PipelineVertex flat_copy(const PipelineVertex& v, const PipelineVertex* flat) const {
@@ -270,12 +294,15 @@ private:
     const PrimitiveState& s_;
     std::vector<PipelineVertex>& v_;
     Sink sink_;
+    raster::TriangleQueue* queue_ = nullptr;  // filled triangles go here when set (several threads)
+    bool stable_vertices_ = false;            // the triangle being drawn uses the batch's own vertices
     raster::TriangleOptions tri_;
     bool unfilled_ = false;
     int stipple_counter_ = 0;  // line stipple position along a strip (issue 6)
 
 public:
     void reset_stipple() { stipple_counter_ = 0; }
+    void set_queue(raster::TriangleQueue* q) { queue_ = q; }
 };
 
 template <class Sink>
@@ -288,6 +315,14 @@ void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineV
         if (s.frag_ops.clip.count && user_clip_mask(pv, s.frag_ops.clip)) any_clipped = true;  // user planes (issue 6)
     }
     PrimitiveRasterizer<Sink> r(s, v, sink);
+    // With several rasterizer threads, filled triangles are queued and drawn by tiles at the end of
+    // the batch (or before a line or point, to keep the order).
+    static thread_local raster::TriangleQueue queue;
+    const bool tiled = !Sink::kTraced && !s.select_feedback && raster::rasterizer_threads() > 1;
+    if (tiled) {
+        queue.begin(s.clip_rect);
+        r.set_queue(&queue);
+    }
     // Quads: which diagonal (rules section 2).
     const bool direct_quads = !s.indexed && !s.flat_shading && !any_clipped && !r.unfilled();
 
@@ -355,6 +390,7 @@ void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineV
             }
             break;
     }
+    if (tiled) queue.flush();
 }
 
 }  // namespace
