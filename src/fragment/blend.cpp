@@ -67,9 +67,52 @@ void load_dst(const ColorBuffer& cb, const std::uint8_t* p, std::uint8_t dst[4])
 }
 }  // namespace
 
+// ---- Specialised blend spans ----------------------------------------------------------------------
+// The one place where blending is specialised on state: the two blend functions height plots and
+// most programs use (glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) "over" and (GL_SRC_ALPHA,
+// GL_ONE) "additive", GL_FUNC_ADD) on an RGBA8 buffer get a loop without per-channel dispatch; it
+// computes exactly what blend_pixel computes. Every other state takes the generic loop below.
+namespace {
+
+enum class FastBlend { None, Over, Additive };
+
+FastBlend fast_blend(const BlendConfig& cfg, const ColorBuffer& cb) {
+    if (cb.bytes_per_pixel != 4 || cb.offset[0] != 0 || cb.offset[1] != 1 || cb.offset[2] != 2 || cb.offset[3] != 3)
+        return FastBlend::None;
+    if (cfg.eq_rgb != BlendEquation::Add || cfg.eq_alpha != BlendEquation::Add) return FastBlend::None;
+    if (cfg.src_rgb != BlendFactor::SrcAlpha || cfg.src_alpha != BlendFactor::SrcAlpha) return FastBlend::None;
+    if (cfg.dst_rgb == BlendFactor::OneMinusSrcAlpha && cfg.dst_alpha == BlendFactor::OneMinusSrcAlpha)
+        return FastBlend::Over;
+    if (cfg.dst_rgb == BlendFactor::One && cfg.dst_alpha == BlendFactor::One) return FastBlend::Additive;
+    return FastBlend::None;
+}
+
+// Every pixel of [0, n) is blended, in or out of the mask (all lie inside the span's row of the
+// buffer; the write stage stores only the masked ones), so that the loop has no branch and
+// vectorizes.
+template <FastBlend Mode>
+void blend_span_rgba8(const std::uint8_t* base, std::uint8_t (&rgba8)[4][FragmentSpan::kMaxLength], int n) {
+    for (int c = 0; c < 4; ++c)  // alpha last: the colour channels read the source alpha
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = rgba8[3][i], fd = Mode == FastBlend::Over ? 255u - a : 255u;
+            const std::uint32_t s = mul_unorm8(rgba8[c][i], a), d = mul_unorm8(base[i * 4 + c], fd);
+            const std::uint32_t sum = s + d;
+            rgba8[c][i] = static_cast<std::uint8_t>(sum < 255u ? sum : 255u);
+        }
+}
+
+}  // namespace
+
 void blend_span(const BlendConfig& cfg, const ColorBuffer& cb, int x, int row,
                 std::uint8_t (&rgba8)[4][FragmentSpan::kMaxLength], std::uint64_t mask) {
     const std::uint8_t* base = cb.address(x, row);
+    const int n = 64 - std::countl_zero(mask);  // up to the last fragment of the span
+    switch (fast_blend(cfg, cb)) {
+        case FastBlend::Over: return blend_span_rgba8<FastBlend::Over>(base, rgba8, n);
+        case FastBlend::Additive: return blend_span_rgba8<FastBlend::Additive>(base, rgba8, n);
+        case FastBlend::None: break;
+    }
+    // Generic: any factors, equations and buffer layout.
     for (std::uint64_t m = mask; m; m &= m - 1) {
         const int i = std::countr_zero(m);
         std::uint8_t src[4], dst[4], out[4];

@@ -8,6 +8,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace fixpipe {
 
@@ -34,12 +38,40 @@ std::uint64_t depth_test_span(const FragmentState& s, const FragmentSpan& span, 
 void write_colors(const FragmentState& s, const FragmentSpan& span, const FragmentColors& color, std::uint64_t mask) {
     const ColorBuffer& cb = *s.color;
     std::uint8_t* row = cb.address(span.x, span.row);
+    // Specialised (the common case): RGBA8 in memory order, every channel writable.
+    if (cb.bytes_per_pixel == 4 && cb.offset[0] == 0 && cb.offset[1] == 1 && cb.offset[2] == 2 && cb.offset[3] == 3 &&
+        s.color_mask[0] && s.color_mask[1] && s.color_mask[2] && s.color_mask[3]) {
+        for (std::uint64_t m = mask; m; m &= m - 1) {
+            const int i = std::countr_zero(m);
+            const std::uint8_t px[4] = {color.rgba8[0][i], color.rgba8[1][i], color.rgba8[2][i], color.rgba8[3][i]};
+            std::memcpy(row + i * 4, px, 4);
+        }
+        return;
+    }
     for (std::uint64_t m = mask; m; m &= m - 1) {
         const int i = std::countr_zero(m);
         std::uint8_t* p = row + i * cb.bytes_per_pixel;
         for (int c = 0; c < 4; ++c)
             if (cb.offset[c] >= 0 && s.color_mask[c]) p[cb.offset[c]] = color.rgba8[c][i];
     }
+}
+
+// float_to_ubyte over one channel of a span. SSE2 (every x86-64) does four at a time with the
+// same arithmetic: MAXPS(c, 0) is 0 for NaN as the scalar select is, then the 1.5 * 2^23 rounding.
+void quantize_channel(const float* in, std::uint8_t* out, int n) {
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(255.0f),
+                 magic = _mm_set1_ps(12582912.0f);
+    for (; i + 4 <= n; i += 4) {
+        const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in + i), zero), one);
+        const __m128i bits = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(v, scale), magic));
+        alignas(16) std::uint32_t lanes[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), bits);
+        for (int k = 0; k < 4; ++k) out[i + k] = static_cast<std::uint8_t>(lanes[k] & 0xFFu);
+    }
+#endif
+    for (; i < n; ++i) out[i] = float_to_ubyte(in[i]);
 }
 
 // The stored colour of one pixel as blending sees it: alpha 255 when the buffer has none.
@@ -90,8 +122,7 @@ std::uint64_t run_fragment_ops(const FragmentState& s, const FragmentSpan& span,
     }
     // Pixel ownership and the scissor test (4.1.1-4.1.2) are the rasterizer's clip rectangle.
     // Quantization to the 8-bit buffer format (rules section 3):
-    for (int c = 0; c < 4; ++c)
-        for (int i = 0; i < n; ++i) color.rgba8[c][i] = float_to_ubyte(color.rgba[c][i]);
+    for (int c = 0; c < 4; ++c) quantize_channel(color.rgba[c], color.rgba8[c], n);
     if constexpr (Probe) {
         for (int c = 0; c < 4; ++c) probe->quantized[c] = color.rgba8[c][0];
         if (s.color) read_buffer_color(*s.color, span.x, span.row, probe->color_before);

@@ -51,10 +51,5 @@ std::uint32_t quantize_depth_clear(DepthFormat format, double z) {
     return static_cast<std::uint32_t>(std::lrint(clamped * max));
 }
 
-std::uint8_t float_to_ubyte(float c) {
-    if (!(c > 0.0f)) return 0;  // also NaN
-    if (c >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(std::nearbyint(c * 255.0f));
-}
 
 }  // namespace fixpipe

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "state/gl_types.hpp"
@@ -64,7 +65,17 @@ std::uint32_t quantize_depth(DepthFormat format, float z);        // per fragmen
 std::uint32_t quantize_depth_clear(DepthFormat format, double z);  // glClearDepth value
 
 // Float colour to 8 bits: clamp to [0, 1], then round half to even of c * 255 (rules section 3).
-std::uint8_t float_to_ubyte(float c);
+// Clamped with selects (NaN goes to 0), then adding 1.5 * 2^23 leaves round_half_even(c * 255) in
+// the low mantissa bits under the default rounding mode, exactly as nearbyint does (checked for
+// every float in [0, 1]); without branches or a library call, so loops over spans vectorize.
+inline std::uint8_t float_to_ubyte(float c) {
+    float v = c > 0.0f ? c : 0.0f;
+    v = v < 1.0f ? v : 1.0f;
+    const float t = v * 255.0f + 12582912.0f;
+    std::uint32_t bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    return static_cast<std::uint8_t>(bits & 0xFFu);
+}
 inline float ubyte_to_float(std::uint8_t v) { return static_cast<float>(v) * static_cast<float>(1.0 / 255.0); }
 
 // The accumulation buffer (GL 1.5 section 4.2.4): signed RGBA in [-1, 1] per pixel, top-down rows,
