@@ -191,7 +191,9 @@ void flush_immediate(Context& ctx, bool final_flush) {
         im.continuing = false;
         return;
     }
-    VertexBatch next;
+    // The carried vertices go back into the same vector afterwards, which keeps its capacity: a
+    // fresh vector per flush cost an allocation and its page faults for every 4096 vertices.
+    static thread_local VertexBatch next;
     std::size_t flush_count = 0;
     carry_over(im.mode, im.batch, next, flush_count);
     if (im.mode == PrimitiveMode::LineLoop && !im.loop_continued) {
@@ -201,7 +203,7 @@ void flush_immediate(Context& ctx, bool final_flush) {
     im.batch.resize(flush_count);
     run_pipeline(ctx, im.mode == PrimitiveMode::LineLoop ? PrimitiveMode::LineStrip : im.mode, im.batch);
     im.continuing = true;  // the next batch belongs to the same draw
-    im.batch.swap(next);
+    im.batch.assign(next.begin(), next.end());
 }
 
 }  // namespace fixpipe::api
