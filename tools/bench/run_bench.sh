@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The benchmark driver (fixpipe issue 10): runs every workload on fixpipe and on Mesa (llvmpipe) in
-# the same invocation, alternating the two builds run by run (the first of each pair swaps every
-# repetition), with warm-up (W1: one untimed run of each program; W2-W7: one untimed frame at the
-# start of every run, see bench_workloads.c), and reports per workload the median, the spread
-# ((max - min) / median) and the throughput ratio fixpipe/llvmpipe (= Mesa's median time / fixpipe's),
+# The benchmark driver (fixpipe issue 10): runs every workload on fixpipe (default threads), on
+# fixpipe with FIXPIPE_THREADS=1 (the thread scaling) and on Mesa (llvmpipe) in the same
+# invocation, alternating the builds run by run (the order rotates every repetition), with warm-up
+# (W1: one untimed run of each program; W2-W7: one untimed frame at the start of every run, see
+# bench_workloads.c), and reports per workload the median, the spread
+# ((max - min) / median), the throughput ratio fixpipe/llvmpipe (= Mesa's median time / fixpipe's)
+# and the speed-up of fixpipe's default thread count over one thread,
 # as a Markdown table (stdout and OUT/results.md) and JSON (OUT/results.json).
 #
 #   W1      the book's Figure 2.1 as a whole process: heightplot --figure 2.1 -o x.png, wall time
@@ -80,7 +82,9 @@ if [[ $smoke -eq 1 ]]; then
   exit 0
 fi
 
-impls=(fixpipe)
+# fixpipe1: fixpipe with FIXPIPE_THREADS=1, for the thread scaling (fixpipe runs with its default,
+# one rasterizer thread per core).
+impls=(fixpipe fixpipe1)
 if [[ -n "$bench_mesa" && -n "$heightplot_mesa" ]]; then impls+=(mesa); fi
 
 # stats "v1 v2 ...": prints "median min max spread_percent".
@@ -105,13 +109,19 @@ desc_W7="20000 lines + 20000 1px points + 5000 4px points, 1920x1080"
 run_one() { # run_one W IMPL
   local w="$1" impl="$2" r
   if [[ "$w" == W1 ]]; then
-    if [[ "$impl" == fixpipe ]]; then r=$(run_w1 "$heightplot" "$out/w1-$impl.png")
-    else r=$(run_w1 "$heightplot_mesa" "$out/w1-$impl.png"); fi
+    case "$impl" in
+      fixpipe) r=$(run_w1 "$heightplot" "$out/w1-$impl.png") ;;
+      fixpipe1) r=$(FIXPIPE_THREADS=1 run_w1 "$heightplot" "$out/w1-$impl.png") ;;
+      *) r=$(run_w1 "$heightplot_mesa" "$out/w1-$impl.png") ;;
+    esac
     samples[$w,$impl]+="${r%% *} "
     rss_samples[$w,$impl]+="${r##* } "
   else
-    if [[ "$impl" == fixpipe ]]; then r=$(run_gl "$bench" "$w")
-    else r=$(run_gl "$bench_mesa" "$w"); fi
+    case "$impl" in
+      fixpipe) r=$(run_gl "$bench" "$w") ;;
+      fixpipe1) r=$(FIXPIPE_THREADS=1 run_gl "$bench" "$w") ;;
+      *) r=$(run_gl "$bench_mesa" "$w") ;;
+    esac
     samples[$w,$impl]+="${r%% *} "
     checks[$w,$impl]="${r##* }"
   fi
@@ -130,8 +140,9 @@ for w in W1 W2 W3 W4 W5 W6 W7; do
     done
   fi
   for ((rep = 0; rep < reps; ++rep)); do
-    order=("${impls[@]}")
-    if (( rep % 2 == 1 && ${#impls[@]} == 2 )); then order=(mesa fixpipe); fi
+    # Rotate the order every repetition, so that no build always runs first.
+    order=()
+    for ((k = 0; k < ${#impls[@]}; ++k)); do order+=("${impls[$(((k + rep) % ${#impls[@]}))]}"); done
     for impl in "${order[@]}"; do run_one "$w" "$impl"; done
     echo "== $w: repetition $((rep + 1))/$reps done" >&2
   done
@@ -144,7 +155,7 @@ gl_info() { # gl_info EXE: prints "GL_VERSION / GL_RENDERER"
 }
 fixpipe_version=$(gl_info "$bench")
 mesa_version="not found"
-if [[ ${#impls[@]} == 2 ]]; then mesa_version=$(gl_info "$bench_mesa"); fi
+if [[ ${#impls[@]} == 3 ]]; then mesa_version=$(gl_info "$bench_mesa"); fi
 cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //' || echo unknown)
 ncpu=$(grep -c '^processor' /proc/cpuinfo || echo 0)
 when=$(date -u '+%Y-%m-%d %H:%M UTC')
@@ -157,8 +168,8 @@ md="$out/results.md" json="$out/results.json"
        "run of each, W2-W7 $frames timed frame(s) per run after 1 warm-up frame." \
        "Load average (1/5/15 min) at start: $load_start, at end: $load_end."
   echo
-  echo "| Workload | fixpipe median (ms) | fixpipe spread | llvmpipe median (ms) | llvmpipe spread | throughput fixpipe/llvmpipe |"
-  echo "|---|---:|---:|---:|---:|---:|"
+  echo "| Workload | fixpipe median (ms) | fixpipe spread | llvmpipe median (ms) | llvmpipe spread | throughput fixpipe/llvmpipe | fixpipe 1 thread (ms) | speed-up $ncpu threads / 1 |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 } >"$md"
 {
   echo "{"
@@ -172,8 +183,10 @@ first=1
 for w in W1 W2 W3 W4 W5 W6 W7; do
   desc_var="desc_$w"
   read -r fmed fmin fmax fspread <<<"$(stats "${samples[$w,fixpipe]}")"
+  read -r omed omin omax ospread <<<"$(stats "${samples[$w,fixpipe1]}")"
+  scaling=$(awk -v f="$fmed" -v o="$omed" 'BEGIN { printf "%.2f", (f > 0 ? o / f : 0) }')
   mmed="" mspread="" ratio="" mmin="" mmax=""
-  if [[ ${#impls[@]} == 2 ]]; then
+  if [[ ${#impls[@]} == 3 ]]; then
     read -r mmed mmin mmax mspread <<<"$(stats "${samples[$w,mesa]}")"
     ratio=$(awk -v f="$fmed" -v m="$mmed" 'BEGIN { printf "%.2f", (f > 0 ? m / f : 0) }')
   fi
@@ -183,7 +196,7 @@ for w in W1 W2 W3 W4 W5 W6 W7; do
     frss=$(stats "${rss_samples[$w,fixpipe]}" | awk '{ printf "%d", $1 }')
     rss_json=", \"fixpipe_peak_rss_kib\": $frss"
     label="$label; peak RSS fixpipe $((frss / 1024)) MiB"
-    if [[ ${#impls[@]} == 2 ]]; then
+    if [[ ${#impls[@]} == 3 ]]; then
       mrss=$(stats "${rss_samples[$w,mesa]}" | awk '{ printf "%d", $1 }')
       rss_json="$rss_json, \"llvmpipe_peak_rss_kib\": $mrss"
       label="$label, llvmpipe $((mrss / 1024)) MiB"
@@ -192,13 +205,15 @@ for w in W1 W2 W3 W4 W5 W6 W7; do
   ms() { awk -v s="$1" 'BEGIN { printf "%.1f", s * 1000 }'; }
   fms=$(ms "$fmed") mms="n/a"
   if [[ -n "$mmed" ]]; then mms=$(ms "$mmed"); fi
-  echo "| $label | $fms | ${fspread}% | $mms | ${mspread:+$mspread%} | ${ratio:-n/a} |" >>"$md"
+  echo "| $label | $fms | ${fspread}% | $mms | ${mspread:+$mspread%} | ${ratio:-n/a} | $(ms "$omed") | $scaling |" >>"$md"
   [[ $first -eq 1 ]] || echo "    ," >>"$json"
   first=0
   {
     echo -n "    {\"id\": \"$w\", \"description\": \"${!desc_var}\","
     echo -n " \"fixpipe\": {\"median_s\": $fmed, \"min_s\": $fmin, \"max_s\": $fmax, \"spread_percent\": $fspread,"
     echo -n " \"samples_s\": [$(echo ${samples[$w,fixpipe]} | tr ' ' ',')]}"
+    echo -n ", \"fixpipe_1_thread\": {\"median_s\": $omed, \"min_s\": $omin, \"max_s\": $omax, \"spread_percent\": $ospread,"
+    echo -n " \"samples_s\": [$(echo ${samples[$w,fixpipe1]} | tr ' ' ',')]}, \"thread_speedup\": $scaling"
     if [[ -n "$mmed" ]]; then
       echo -n ", \"llvmpipe\": {\"median_s\": $mmed, \"min_s\": $mmin, \"max_s\": $mmax, \"spread_percent\": $mspread,"
       echo -n " \"samples_s\": [$(echo ${samples[$w,mesa]} | tr ' ' ',')]}"
