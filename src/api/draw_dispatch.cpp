@@ -6,6 +6,7 @@
 #include "primitive/assembly.hpp"
 #include "api/fragment_dispatch.hpp"
 #include "api/gl_texture.hpp"
+#include "raster/thread_pool.hpp"
 #include "trace/trace_recorder.hpp"
 #include "vertex/transform.hpp"
 
@@ -144,7 +145,22 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     static thread_local LightingSetup lighting;
     static thread_local std::vector<PipelineVertex> processed;
     const VertexStageState vs = vertex_stage_state(ctx, lighting);
-    run_vertex_stage(vs, batch, processed);
+    // Large batches go through the vertex stage in chunks on the worker threads; the result is
+    // the same vertex for vertex.
+    constexpr std::size_t kVertexChunk = 512;
+    processed.resize(batch.size());
+    if (batch.size() >= 2 * kVertexChunk && raster::rasterizer_threads() > 1) {
+        const int chunks = static_cast<int>((batch.size() + kVertexChunk - 1) / kVertexChunk);
+        // (A lambda does not capture a thread_local: on a worker, `processed` would name the
+        // worker's own vector. Pass the pointer.)
+        PipelineVertex* const out = processed.data();
+        raster::parallel_for(chunks, [&vs, &batch, out](int c) {
+            const std::size_t begin = static_cast<std::size_t>(c) * kVertexChunk;
+            run_vertex_stage_range(vs, batch, out, begin, std::min(batch.size(), begin + kVertexChunk));
+        });
+    } else {
+        run_vertex_stage_range(vs, batch, processed.data(), 0, batch.size());
+    }
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);

@@ -29,7 +29,12 @@ static float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; 
 
 void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std::vector<PipelineVertex>& out) {
     out.resize(in.size());
-    for (std::size_t i = 0; i < in.size(); ++i) {
+    run_vertex_stage_range(state, in, out.data(), 0, in.size());
+}
+
+void run_vertex_stage_range(const VertexStageState& state, const VertexBatch& in, PipelineVertex* out,
+                            std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
         const SubmittedVertex& s = in[i];
         PipelineVertex& v = out[i];
         // Position: object -> clip coordinates (GL 1.5 section 2.11), and eye coordinates for the

@@ -24,5 +24,9 @@ void transform_position(const Matrix& mvp, const float obj[4], float clip[4]);
 std::uint8_t compute_clip_mask(const float clip[4]);
 
 void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std::vector<PipelineVertex>& out);
+// Vertices [begin, end) of `in` into out[begin, end): each vertex depends on nothing but itself
+// and the batch's state, so ranges can run on different threads (api/draw_dispatch.cpp).
+void run_vertex_stage_range(const VertexStageState& state, const VertexBatch& in, PipelineVertex* out,
+                            std::size_t begin, std::size_t end);
 
 }  // namespace fixpipe
