@@ -8,7 +8,7 @@ target_link_libraries(fixpipe-unit-tests PRIVATE fixpipe_internal doctest::docte
 # Export the GL entry points from the executable, as libfixpipe.so does, so that
 # OSMesaGetProcAddress (a dynamic-symbol lookup) finds them in the statically linked tests too.
 set_target_properties(fixpipe-unit-tests PROPERTIES ENABLE_EXPORTS ON)
-doctest_discover_tests(fixpipe-unit-tests)
+doctest_discover_tests(fixpipe-unit-tests PROPERTIES LABELS unit)
 
 # C programs against the public API only (GL/GLU/OSMesa), end to end.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/api/CMakeLists.txt)
@@ -26,3 +26,4 @@ endif()
 add_subdirectory(trace_browser)  # the HTML stepper in headless Chromium (skips without node/chromium)
 add_subdirectory(trace)  # the tracer end to end: FIXPIPE_TRACE on unmodified programs, step mode
 add_subdirectory(threads)  # rasterizer threads: identical output for 1, 2, 3 and 8 threads
+add_subdirectory(valgrind)  # memcheck on the unit tests, API programs, threads and heightplot
