@@ -171,7 +171,7 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     // Tracing (src/trace): decided here, once per batch.
     trace::TraceRecorder* recorder = ctx.trace && ctx.trace->active() && !ps.select_feedback ? ctx.trace.get() : nullptr;
     if (recorder) {
-        recorder->begin_batch(ctx.framebuffer, batch, processed, vs, mode, ctx.immediate.continuing, ctx.immediate.indexed);
+        recorder->begin_batch(ctx.framebuffer, batch, processed, vs, ps.viewport, mode, ctx.immediate.continuing, ctx.immediate.indexed);
         ps.trace = recorder;
         ps.framebuffer = &ctx.framebuffer;
     }

@@ -114,7 +114,8 @@ void TraceRecorder::resize(const Framebuffer& fb) {
 }
 
 void TraceRecorder::begin_batch(const Framebuffer& fb, const VertexBatch& in, const std::vector<PipelineVertex>& processed,
-                                const VertexStageState& vs, PrimitiveMode mode, bool continues_draw, bool indexed) {
+                                const VertexStageState& vs, const ViewportTransform& viewport, PrimitiveMode mode,
+                                bool continues_draw, bool indexed) {
     resize(fb);
     fb_ = &fb;
     if (!continues_draw || draw_ < 0) {
@@ -129,6 +130,15 @@ void TraceRecorder::begin_batch(const Framebuffer& fb, const VertexBatch& in, co
             d.id = draw_;
             d.call = indexed ? "glDrawElements" : "glBegin/glEnd";
             d.mode = mode_name(mode);
+            d.modelview = vs.modelview;
+            d.modelview_projection = vs.modelview_projection;
+            // The pipeline's y runs down the window; GL's window y = H - y_down.
+            for (int c = 0; c < 3; ++c) {
+                d.viewport_scale[c] = viewport.scale[c];
+                d.viewport_offset[c] = viewport.translate[c];
+            }
+            d.viewport_scale[1] = -viewport.scale[1];
+            d.viewport_offset[1] = static_cast<float>(fb.color.height) - viewport.translate[1];
             draws_.push_back(std::move(d));
         }
     } else if (batch_in_) {

@@ -16,6 +16,7 @@
 #include "fragment/fragment_probe.hpp"
 #include "framebuffer/framebuffer.hpp"
 #include "primitive/clip.hpp"
+#include "primitive/viewport.hpp"
 #include "raster/triangle.hpp"
 #include "state/gl_types.hpp"
 #include "trace/trace_config.hpp"
@@ -77,6 +78,8 @@ struct DrawRecord {
     long long id = 0;
     std::string call, mode;
     long long vertex_count = 0;
+    Matrix modelview, modelview_projection;  // as the vertex stage used them
+    float viewport_scale[3] = {1, 1, 1}, viewport_offset[3] = {0, 0, 0};  // window = ndc * scale + offset (GL y up)
     std::vector<PrimitiveRecord> primitives;
 };
 
@@ -114,7 +117,8 @@ public:
 
     // ---- draw dispatch (api/draw_dispatch.cpp) ----
     void begin_batch(const Framebuffer& fb, const VertexBatch& in, const std::vector<PipelineVertex>& processed,
-                     const VertexStageState& vs, PrimitiveMode mode, bool continues_draw, bool indexed);
+                     const VertexStageState& vs, const ViewportTransform& viewport, PrimitiveMode mode,
+                     bool continues_draw, bool indexed);
     void end_batch(const Framebuffer& fb);
     // glClear and other writes outside the fragment pipeline (glDrawPixels, glBitmap, ...).
     void framebuffer_changed(const Framebuffer& fb, const char* what);

@@ -477,6 +477,9 @@ Json trace_json(const TraceRecorder& r) {
         dj["call"] = d.call;
         dj["mode"] = d.mode;
         dj["vertex_count"] = d.vertex_count;
+        dj["modelview"] = floats(d.modelview.m.data(), 16);  // column-major, as glGetFloatv
+        dj["modelview_projection"] = floats(d.modelview_projection.m.data(), 16);
+        dj["viewport"] = {{"scale", floats(d.viewport_scale, 3)}, {"offset", floats(d.viewport_offset, 3)}};
         Json ps = Json::array();
         for (const PrimitiveRecord& p : d.primitives) ps.push_back(primitive_json(p));
         dj["primitives"] = ps;
@@ -529,16 +532,27 @@ std::string fmt8(const std::uint8_t* v) {
            std::to_string(v[3]) + ")";
 }
 
-void text_vertex(std::ostream& o, const VertexRecord& v, int k, int width_hint) {
-    (void)width_hint;
+std::string matrix_rows(const Matrix& m, const char* indent) {
+    std::string s;
+    for (int r = 0; r < 4; ++r) {
+        float row[4];
+        for (int c = 0; c < 4; ++c) row[c] = m.at(r, c);
+        s += indent + fmt(row, 4) + "\n";
+    }
+    return s;
+}
+
+void text_vertex(std::ostream& o, const VertexRecord& v, int k, const DrawRecord& d) {
     o << "    vertex " << k << " (vertex " << v.index << " of the draw)\n";
     o << "      object       v      = " << fmt(v.object, 4) << "\n";
     o << "      eye          e = M v = " << fmt(v.eye, 4) << "        (M: the modelview matrix)\n";
-    o << "      clip         c = P e = " << fmt(v.clip, 4) << "        (P: the projection matrix)\n";
+    o << "      clip         c = P M v = " << fmt(v.clip, 4) << "\n";
     if (v.projected) {
         o << "      NDC          c.xyz / c.w = " << fmt(v.ndc, 3) << "\n";
-        o << "      window       x = (x_ndc + 1) w/2 + x0, y = (y_ndc + 1) h/2 + y0, z = (z_ndc (f-n) + n + f)/2 = "
-          << fmt(v.window, 3) << "\n";
+        o << "      window       x = x_ndc * w/2 + (x0 + w/2), y = y_ndc * h/2 + (y0 + h/2), z = z_ndc * (f-n)/2 + (n+f)/2\n";
+        for (int c = 0; c < 3; ++c)
+            o << "                   " << "xyz"[c] << " = " << v.ndc[c] << " * " << d.viewport_scale[c] << " + "
+              << d.viewport_offset[c] << " = " << v.window[c] << "\n";
         o << "      fixed point  round((x - 0.5) * 256), row-down y: (" << v.window_fixed[0] << ", " << v.window_fixed[1]
           << ") = (" << static_cast<double>(v.window_fixed[0]) / 256.0 << ", "
           << static_cast<double>(v.window_fixed[1]) / 256.0 << ") + 0.5 pixels\n";
@@ -572,9 +586,11 @@ std::string trace_text(const TraceRecorder& r) {
     if (cfg.step_fragments >= 0) o << "STEP MODE: only the first " << cfg.step_fragments << " fragments were processed\n";
     for (const DrawRecord& d : r.draws()) {
         o << "\n== draw " << d.id << ": " << d.call << " " << d.mode << ", " << d.vertex_count << " vertices ==\n";
+        o << "  modelview M (rows):\n" << matrix_rows(d.modelview, "    ");
+        o << "  projection times modelview P M (rows): clip = P M v\n" << matrix_rows(d.modelview_projection, "    ");
         for (const PrimitiveRecord& p : d.primitives) {
             o << "\n  primitive " << p.id << ": " << kind_name(p.kind) << ", provoking vertex " << p.provoking << "\n";
-            for (std::size_t k = 0; k < p.vertices.size(); ++k) text_vertex(o, p.vertices[k], static_cast<int>(k), 0);
+            for (std::size_t k = 0; k < p.vertices.size(); ++k) text_vertex(o, p.vertices[k], static_cast<int>(k), d);
             if (!p.rejected.empty()) o << "    rejected before clipping: " << p.rejected << "\n";
             if (p.clipped) {
                 o << "    clipping     against " << p.clip_planes << ": " << p.clip_output_vertices << " vertices out\n";

@@ -138,6 +138,10 @@ TEST_CASE("trace: vertices through every space, window coordinates as snapped, a
     REQUIRE(t["draws"].size() == 2);
     const Json& p0 = t["draws"][0]["primitives"][0];
     CHECK(t["draws"][0]["mode"] == "GL_TRIANGLES");
+    // The viewport transform in GL window coordinates: window = ndc * scale + offset.
+    CHECK(t["draws"][0]["viewport"]["scale"] == Json({32.0, 32.0, 0.5}));
+    CHECK(t["draws"][0]["viewport"]["offset"] == Json({32.0, 32.0, 0.5}));
+    CHECK(t["draws"][0]["modelview"][0] == 1.0);  // identity, column-major
     CHECK(p0["id"] == 0);
     CHECK(t["draws"][1]["primitives"][0]["id"] == 1);
     CHECK(p0["kind"] == "triangle");
