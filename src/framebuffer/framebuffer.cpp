@@ -35,16 +35,6 @@ DepthFormat choose_depth_format(int depth_bits, int stencil_bits) {
     return DepthFormat::None;
 }
 
-std::uint32_t quantize_depth(DepthFormat format, float z) {
-    if (format == DepthFormat::Z16) {
-        // Adding 128 moves the product into the binade where one float ulp is 2^-16, so the low
-        // 16 mantissa bits hold round-to-nearest-even(z * 65535).
-        const float biased = (z * (65535.0f / 65536.0f)) + 128.0f;
-        return std::bit_cast<std::uint32_t>(biased) & 0xFFFFu;
-    }
-    return static_cast<std::uint32_t>(std::nearbyint(z * 16777215.0f));
-}
-
 std::uint32_t quantize_depth_clear(DepthFormat format, double z) {
     const double clamped = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
     const double max = format == DepthFormat::Z16 ? 65535.0 : 16777215.0;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -61,7 +62,20 @@ struct DepthBuffer {
 DepthFormat choose_depth_format(int depth_bits, int stencil_bits);
 
 // Quantization of window z (rules section 4).
-std::uint32_t quantize_depth(DepthFormat format, float z);        // per fragment, z already in [0, 1]
+// Per fragment, z already in [0, 1]: round_half_even(z * (2^bits - 1)), inline (it runs per fragment).
+inline std::uint32_t quantize_depth(DepthFormat format, float z) {
+    if (format == DepthFormat::Z16) {
+        // Adding 128 moves the product into the binade where one float ulp is 2^-16, so the low
+        // 16 mantissa bits hold round-to-nearest-even(z * 65535).
+        const float biased = (z * (65535.0f / 65536.0f)) + 128.0f;
+        return std::bit_cast<std::uint32_t>(biased) & 0xFFFFu;
+    }
+    // 24 bits: from 2^23 up the product is already an integer; below it, adding 2^23 rounds it to
+    // the nearest even integer in the low mantissa bits (equal to nearbyint for every float in [0, 1]).
+    const float v = z * 16777215.0f;
+    if (v >= 8388608.0f) return static_cast<std::uint32_t>(v);
+    return std::bit_cast<std::uint32_t>(v + 8388608.0f) - 0x4B000000u;
+}
 std::uint32_t quantize_depth_clear(DepthFormat format, double z);  // glClearDepth value
 
 // Float colour to 8 bits: clamp to [0, 1], then round half to even of c * 255 (rules section 3).

@@ -28,9 +28,15 @@ AxisMap axis(int origin, float zoom, int count) {
     a.count = count;
     const float e0 = a.origin, e1 = a.origin + zoom * static_cast<float>(count);
     const float lo = std::min(e0, e1), hi = std::max(e0, e1);
-    // Pixel p is inside when lo <= p + 0.5 < hi.
-    a.lo = static_cast<int>(std::ceil(lo - 0.5f));
-    a.hi = static_cast<int>(std::ceil(hi - 0.5f));
+    // Pixel p is inside when lo <= p + 0.5 < hi. Clamped before the conversion: a huge zoom gives
+    // +-inf (or NaN) here, which does not fit an int (found by the gl_stream fuzzer,
+    // tests/fuzz/regressions/gl_stream/pixel_zoom_inf); nothing is drawn that far out anyway.
+    const auto edge = [](float v) {
+        static constexpr float kFar = 1073741824.0f;  // 2^30 pixels
+        return std::isnan(v) ? 0 : static_cast<int>(std::ceil(std::clamp(v - 0.5f, -kFar, kFar)));
+    };
+    a.lo = edge(lo);
+    a.hi = edge(hi);
     return a;
 }
 

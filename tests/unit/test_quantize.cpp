@@ -54,3 +54,29 @@ TEST_CASE("float_to_ubyte: round half to even of c * 255, clamped, NaN to 0") {
     CHECK(mismatches == 0);
     CHECK(checked > 100000);
 }
+
+TEST_CASE("quantize_depth: round half to even of z * (2^24 - 1) and z * (2^16 - 1)") {
+    using fixpipe::DepthFormat;
+    using fixpipe::quantize_depth;
+    CHECK(quantize_depth(DepthFormat::Z24S8, 0.0f) == 0u);
+    CHECK(quantize_depth(DepthFormat::Z24S8, 1.0f) == 0xFFFFFFu);
+    CHECK(quantize_depth(DepthFormat::Z16, 1.0f) == 0xFFFFu);
+    std::uint32_t one_bits;
+    const float one = 1.0f;
+    std::memcpy(&one_bits, &one, 4);
+    int mismatches = 0, checked = 0;
+    for (std::uint32_t b = 0; b <= one_bits; b += 7919) {
+        float z;
+        std::memcpy(&z, &b, 4);
+        mismatches += quantize_depth(DepthFormat::Z24X8, z) != static_cast<std::uint32_t>(std::nearbyint(z * 16777215.0f));
+        mismatches += quantize_depth(DepthFormat::Z16, z) != static_cast<std::uint32_t>(std::nearbyint(z * 65535.0f));
+        ++checked;
+    }
+    // Around 2^23 / (2^24 - 1), where the 24-bit path switches from rounding to truncation.
+    float z = 8388608.0f / 16777215.0f;
+    for (int i = 0; i < 64; ++i) z = std::nextafter(z, 0.0f);
+    for (int i = 0; i < 128; ++i, z = std::nextafter(z, 1.0f))
+        mismatches += quantize_depth(DepthFormat::Z24X8, z) != static_cast<std::uint32_t>(std::nearbyint(z * 16777215.0f));
+    CHECK(mismatches == 0);
+    CHECK(checked > 100000);
+}
