@@ -140,27 +140,69 @@ VertexStageState vertex_stage_state(Context& ctx, LightingSetup& lighting) {
     return vs;
 }
 
+// The vertex stage of a batch. glDrawElements repeats vertices (a grid's vertex is in six
+// triangles): a vertex whose element and every input equal an earlier one's in the batch is
+// copied from it instead of computed again, which gives the same vertex. Large batches run in
+// chunks on the worker threads; each vertex depends only on itself.
+void run_vertex_stage_for_batch(const VertexStageState& vs, const VertexBatch& batch, std::vector<PipelineVertex>& out) {
+    const std::size_t n = batch.size();
+    out.resize(n);
+    static thread_local std::vector<std::uint32_t> work, alias, table;
+    work.clear();
+    alias.assign(n, 0);
+    bool reused = false;
+    if (n >= 64 && batch[0].element != SubmittedVertex::kNoElement) {
+        std::size_t size = 64;
+        while (size < 2 * n) size *= 2;
+        table.assign(size, SubmittedVertex::kNoElement);  // open addressing: element -> position
+        for (std::size_t k = 0; k < n; ++k) {
+            alias[k] = static_cast<std::uint32_t>(k);
+            const std::uint32_t e = batch[k].element;
+            if (e != SubmittedVertex::kNoElement) {
+                std::size_t h = (e * 2654435761u) & (size - 1);
+                while (table[h] != SubmittedVertex::kNoElement && batch[table[h]].element != e) h = (h + 1) & (size - 1);
+                if (table[h] == SubmittedVertex::kNoElement) {
+                    table[h] = static_cast<std::uint32_t>(k);
+                } else if (batch[table[h]] == batch[k]) {
+                    alias[k] = table[h];
+                    reused = true;
+                    continue;
+                }
+            }
+            work.push_back(static_cast<std::uint32_t>(k));
+        }
+    } else {
+        for (std::size_t k = 0; k < n; ++k) {
+            alias[k] = static_cast<std::uint32_t>(k);
+            work.push_back(static_cast<std::uint32_t>(k));
+        }
+    }
+    static constexpr std::size_t kVertexChunk = 512;
+    // (A lambda does not capture a thread_local: on a worker, `work` or `out` would name the
+    // worker's own vector. Pass pointers.)
+    PipelineVertex* const dst = out.data();
+    const std::uint32_t* const list = work.data();
+    const std::size_t count = work.size();
+    if (count >= 2 * kVertexChunk && raster::rasterizer_threads() > 1) {
+        const int chunks = static_cast<int>((count + kVertexChunk - 1) / kVertexChunk);
+        raster::parallel_for(chunks, [&vs, &batch, dst, list, count](int c) {
+            const std::size_t begin = static_cast<std::size_t>(c) * kVertexChunk;
+            run_vertex_stage_list(vs, batch, dst, list + begin, std::min(count - begin, kVertexChunk));
+        });
+    } else {
+        run_vertex_stage_list(vs, batch, dst, list, count);
+    }
+    if (reused)
+        for (std::size_t k = 0; k < n; ++k)
+            if (alias[k] != k) out[k] = out[alias[k]];
+}
+
 void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     static thread_local LightingSetup lighting;
     static thread_local std::vector<PipelineVertex> processed;
     const VertexStageState vs = vertex_stage_state(ctx, lighting);
-    // Large batches go through the vertex stage in chunks on the worker threads; the result is
-    // the same vertex for vertex.
-    constexpr std::size_t kVertexChunk = 512;
-    processed.resize(batch.size());
-    if (batch.size() >= 2 * kVertexChunk && raster::rasterizer_threads() > 1) {
-        const int chunks = static_cast<int>((batch.size() + kVertexChunk - 1) / kVertexChunk);
-        // (A lambda does not capture a thread_local: on a worker, `processed` would name the
-        // worker's own vector. Pass the pointer.)
-        PipelineVertex* const out = processed.data();
-        raster::parallel_for(chunks, [&vs, &batch, out](int c) {
-            const std::size_t begin = static_cast<std::size_t>(c) * kVertexChunk;
-            run_vertex_stage_range(vs, batch, out, begin, std::min(batch.size(), begin + kVertexChunk));
-        });
-    } else {
-        run_vertex_stage_range(vs, batch, processed.data(), 0, batch.size());
-    }
+    run_vertex_stage_for_batch(vs, batch, processed);
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);

@@ -137,6 +137,7 @@ void draw_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const 
     for (GLsizei k = 0; k < count; ++k) {
         long long index;
         if (!read_index(ctx, type, indices, k, index)) break;
+        ctx.immediate.next_element = static_cast<std::uint32_t>(index);  // for the vertex stage's reuse
         array_element(ctx, index);
     }
     glEnd();

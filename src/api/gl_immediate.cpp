@@ -43,6 +43,8 @@ void emit_vertex(float x, float y, float z, float w) {
     im.batch.back().material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
     im.batch.back().fog_coord = ctx->fragment_ops.current_fog_coord;
     im.batch.back().secondary_color = cur.secondary_color;
+    im.batch.back().element = im.next_element;
+    im.next_element = SubmittedVertex::kNoElement;
     if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
 }
 

@@ -107,6 +107,8 @@ struct ImmediateState {
     std::uint32_t per_vertex_slots = 0;
     // A full batch was flushed in the middle of this glBegin/glEnd: the next batch continues the draw.
     bool continuing = false;
+    // glDrawElements: the element the next glVertex comes from (SubmittedVertex::element).
+    std::uint32_t next_element = SubmittedVertex::kNoElement;
 };
 
 // Attribute stack frames (GL 1.5 section 6.1.14): what glPushAttrib and glPushClientAttrib save;

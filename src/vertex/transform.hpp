@@ -28,5 +28,8 @@ void run_vertex_stage(const VertexStageState& state, const VertexBatch& in, std:
 // and the batch's state, so ranges can run on different threads (api/draw_dispatch.cpp).
 void run_vertex_stage_range(const VertexStageState& state, const VertexBatch& in, PipelineVertex* out,
                             std::size_t begin, std::size_t end);
+// The same for the vertices at `positions` only.
+void run_vertex_stage_list(const VertexStageState& state, const VertexBatch& in, PipelineVertex* out,
+                           const std::uint32_t* positions, std::size_t count);
 
 }  // namespace fixpipe

@@ -21,6 +21,12 @@ struct SubmittedVertex {
     std::array<float, 4> secondary_color{0, 0, 0, 1};
     // Index into LightingState::vertex_materials when glMaterial was called inside glBegin/glEnd.
     std::uint32_t material = 0;
+    // The array element glDrawElements took this vertex from (kNoElement otherwise): the vertex
+    // stage computes a repeated element once per batch (api/draw_dispatch.cpp).
+    static constexpr std::uint32_t kNoElement = 0xFFFFFFFFu;
+    std::uint32_t element = kNoElement;
+
+    bool operator==(const SubmittedVertex&) const = default;
 };
 
 using VertexBatch = std::vector<SubmittedVertex>;
