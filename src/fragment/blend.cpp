@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <bit>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "fragment/logic_op.hpp"
 
@@ -92,13 +95,38 @@ FastBlend fast_blend(const BlendConfig& cfg, const ColorBuffer& cb) {
 // vectorizes.
 template <FastBlend Mode>
 void blend_span_rgba8(const std::uint8_t* base, std::uint8_t (&rgba8)[4][FragmentSpan::kMaxLength], int n) {
-    for (int c = 0; c < 4; ++c)  // alpha last: the colour channels read the source alpha
-        for (int i = 0; i < n; ++i) {
-            const std::uint32_t a = rgba8[3][i], fd = Mode == FastBlend::Over ? 255u - a : 255u;
-            const std::uint32_t s = mul_unorm8(rgba8[c][i], a), d = mul_unorm8(base[i * 4 + c], fd);
-            const std::uint32_t sum = s + d;
+    int i = 0;
+#if defined(__SSE2__)
+    // Eight pixels at a time in 16-bit lanes: x * y <= 65025 and t + (t >> 8) + 128 <= 65407 fit,
+    // so MULN is exact; the sum (<= 510) saturates to 255 in the final pack.
+    const __m128i zero = _mm_setzero_si128(), bias = _mm_set1_epi16(128), ones = _mm_set1_epi16(255),
+                  low_byte = _mm_set1_epi32(0xFF);
+    auto muln = [&](__m128i x, __m128i y) {
+        const __m128i t = _mm_mullo_epi16(x, y);
+        return _mm_srli_epi16(_mm_add_epi16(_mm_add_epi16(t, _mm_srli_epi16(t, 8)), bias), 8);
+    };
+    for (; i + 8 <= n; i += 8) {
+        const __m128i d0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(base + i * 4));
+        const __m128i d1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(base + i * 4 + 16));
+        const __m128i a = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(rgba8[3] + i)), zero);
+        const __m128i fd = Mode == FastBlend::Over ? _mm_sub_epi16(ones, a) : ones;
+        __m128i out[4];
+        for (int c = 0; c < 4; ++c) {  // alpha last: the colour channels read the source alpha
+            const __m128i src = _mm_unpacklo_epi8(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(rgba8[c] + i)), zero);
+            const __m128i dst = _mm_packs_epi32(_mm_and_si128(_mm_srli_epi32(d0, 8 * c), low_byte),
+                                                _mm_and_si128(_mm_srli_epi32(d1, 8 * c), low_byte));
+            out[c] = _mm_add_epi16(muln(src, a), muln(dst, fd));
+        }
+        for (int c = 0; c < 4; ++c) _mm_storel_epi64(reinterpret_cast<__m128i*>(rgba8[c] + i), _mm_packus_epi16(out[c], zero));
+    }
+#endif
+    for (; i < n; ++i) {
+        const std::uint32_t a = rgba8[3][i], fd = Mode == FastBlend::Over ? 255u - a : 255u;
+        for (int c = 0; c < 4; ++c) {  // alpha last: the colour channels read the source alpha
+            const std::uint32_t sum = mul_unorm8(rgba8[c][i], a) + mul_unorm8(base[i * 4 + c], fd);
             rgba8[c][i] = static_cast<std::uint8_t>(sum < 255u ? sum : 255u);
         }
+    }
 }
 
 }  // namespace

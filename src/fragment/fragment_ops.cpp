@@ -41,11 +41,30 @@ void write_colors(const FragmentState& s, const FragmentSpan& span, const Fragme
     // Specialised (the common case): RGBA8 in memory order, every channel writable.
     if (cb.bytes_per_pixel == 4 && cb.offset[0] == 0 && cb.offset[1] == 1 && cb.offset[2] == 2 && cb.offset[3] == 3 &&
         s.color_mask[0] && s.color_mask[1] && s.color_mask[2] && s.color_mask[3]) {
-        for (std::uint64_t m = mask; m; m &= m - 1) {
-            const int i = std::countr_zero(m);
-            const std::uint8_t px[4] = {color.rgba8[0][i], color.rgba8[1][i], color.rgba8[2][i], color.rgba8[3][i]};
-            std::memcpy(row + i * 4, px, 4);
+        auto write_one = [&](int k) {
+            const std::uint8_t px[4] = {color.rgba8[0][k], color.rgba8[1][k], color.rgba8[2][k], color.rgba8[3][k]};
+            std::memcpy(row + k * 4, px, 4);
+        };
+        int i = 0;
+#if defined(__SSE2__)
+        // Runs of four covered pixels: interleave the four channel rows into RGBA and store 16 bytes.
+        for (; i + 4 <= span.length; i += 4) {
+            if ((mask >> i & 0xFu) != 0xFu) {
+                for (int k = i; k < i + 4; ++k)
+                    if (mask >> k & 1u) write_one(k);
+                continue;
+            }
+            auto channel = [&](int c) {
+                std::int32_t v;
+                std::memcpy(&v, color.rgba8[c] + i, 4);
+                return _mm_cvtsi32_si128(v);
+            };
+            const __m128i rg = _mm_unpacklo_epi8(channel(0), channel(1)), ba = _mm_unpacklo_epi8(channel(2), channel(3));
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(row + i * 4), _mm_unpacklo_epi16(rg, ba));
         }
+#endif
+        for (; i < span.length; ++i)
+            if (mask >> i & 1u) write_one(i);
         return;
     }
     for (std::uint64_t m = mask; m; m &= m - 1) {
@@ -63,12 +82,14 @@ void quantize_channel(const float* in, std::uint8_t* out, int n) {
 #if defined(__SSE2__)
     const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), scale = _mm_set1_ps(255.0f),
                  magic = _mm_set1_ps(12582912.0f);
-    for (; i + 4 <= n; i += 4) {
-        const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(in + i), zero), one);
-        const __m128i bits = _mm_castps_si128(_mm_add_ps(_mm_mul_ps(v, scale), magic));
-        alignas(16) std::uint32_t lanes[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), bits);
-        for (int k = 0; k < 4; ++k) out[i + k] = static_cast<std::uint8_t>(lanes[k] & 0xFFu);
+    const __m128i low_byte = _mm_set1_epi32(0xFF);
+    auto lanes = [&](const float* p) {
+        const __m128 v = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(p), zero), one);
+        return _mm_and_si128(_mm_castps_si128(_mm_add_ps(_mm_mul_ps(v, scale), magic)), low_byte);
+    };
+    for (; i + 8 <= n; i += 8) {  // the low bytes of eight lanes, packed to eight bytes
+        const __m128i words = _mm_packs_epi32(lanes(in + i), lanes(in + i + 4));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(words, words));
     }
 #endif
     for (; i < n; ++i) out[i] = float_to_ubyte(in[i]);

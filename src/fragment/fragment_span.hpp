@@ -42,12 +42,14 @@ inline void interpolate_span(FragmentSpan& span, const raster::AttributePlane& z
     const float fy = static_cast<float>(span.row);
     // w = 1 / (interpolated 1/w), one true division per pixel; each varying is then multiplied
     // by it, as llvmpipe's interpolator does.
+    // (Only when some varying is interpolated: constant colours, as in most blended quads, need
+    // no division at all.)
+    bool perspective = false;
+    for (int j = 0; j < vs.count; ++j) perspective = perspective || (planes && !(constant_slots >> vs.slot[j] & 1u));
     float w[FragmentSpan::kMaxLength];
-    for (int i = 0; i < n; ++i) {
-        const float fx = static_cast<float>(span.x + i);
-        span.z[i] = z_plane.at(fx, fy);
-        w[i] = 1.0f / w_plane.at(fx, fy);
-    }
+    for (int i = 0; i < n; ++i) span.z[i] = z_plane.at(static_cast<float>(span.x + i), fy);
+    if (perspective)
+        for (int i = 0; i < n; ++i) w[i] = 1.0f / w_plane.at(static_cast<float>(span.x + i), fy);
     for (int j = 0; j < vs.count; ++j) {
         const int k = vs.slot[j];
         float* out = span.varying[k];

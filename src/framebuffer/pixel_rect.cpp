@@ -17,6 +17,7 @@ struct AxisMap {
     int count = 0;
     int index(int p) const {
         const float f = (static_cast<float>(p) + 0.5f - origin) / zoom;
+        if (!(std::fabs(f) < 1073741824.0f)) return -1;  // far outside the image (or NaN): no pixel
         return static_cast<int>(std::floor(f));
     }
 };
@@ -30,7 +31,7 @@ AxisMap axis(int origin, float zoom, int count) {
     const float lo = std::min(e0, e1), hi = std::max(e0, e1);
     // Pixel p is inside when lo <= p + 0.5 < hi. Clamped before the conversion: a huge zoom gives
     // +-inf (or NaN) here, which does not fit an int (found by the gl_stream fuzzer,
-    // tests/fuzz/regressions/gl_stream/pixel_zoom_inf); nothing is drawn that far out anyway.
+    // tests/fuzz/regressions/gl_stream/pixel_zoom_inf, pixel_zoom_huge_rows); nothing is drawn that far out.
     const auto edge = [](float v) {
         static constexpr float kFar = 1073741824.0f;  // 2^30 pixels
         return std::isnan(v) ? 0 : static_cast<int>(std::ceil(std::clamp(v - 0.5f, -kFar, kFar)));
@@ -51,7 +52,9 @@ void draw_pixel_rectangle(const PixelRectTarget& t, int x, int y, float zoom_x, 
     const raster::AttributePlane z_plane{0.0f, 0.0f, t.z}, w_plane{0.0f, 0.0f, 1.0f};
     FragmentSpan span;
     span.w_plane = w_plane;
-    for (int yw = ay.lo; yw < ay.hi; ++yw) {
+    // Only the rows inside the clip rectangle are visited (a huge zoom spans up to 2^31 rows).
+    const int y_lo = std::max(ay.lo, H - t.clip.y1), y_hi = std::min(ay.hi, H - t.clip.y0);
+    for (int yw = y_lo; yw < y_hi; ++yw) {
         const int row = H - 1 - yw;
         if (row < t.clip.y0 || row >= t.clip.y1) continue;
         const int j = ay.index(yw);
@@ -82,7 +85,8 @@ void draw_stencil_rectangle(DepthBuffer& db, const raster::PixelRect& clip, int 
                             std::uint8_t write_mask) {
     if (db.stencil_bits() == 0 || width <= 0 || height <= 0 || zoom_x == 0.0f || zoom_y == 0.0f) return;
     const AxisMap ax = axis(x, zoom_x, width), ay = axis(y, zoom_y, height);
-    for (int yw = ay.lo; yw < ay.hi; ++yw) {
+    const int y_lo = std::max(ay.lo, framebuffer_height - clip.y1), y_hi = std::min(ay.hi, framebuffer_height - clip.y0);
+    for (int yw = y_lo; yw < y_hi; ++yw) {
         const int row = framebuffer_height - 1 - yw;
         if (row < clip.y0 || row >= clip.y1) continue;
         const int j = ay.index(yw);
