@@ -511,11 +511,11 @@ static void draw_pixel_rectangles(int w, int h) {
     glBitmap(14, 16, 1.5f, 2.0f, 9.25f, 0.5f, glyph);
     if (k == 5) glColor3f(0.2f, 1.0f, 0.9f);
   }
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glColor3f(1.0f, 1.0f, 1.0f);
   glWindowPos2i(10, 230);
   glBitmap(16, 16, 0.0f, 0.0f, 20.0f, 0.0f, glyph);
   glBitmap(16, 16, 0.0f, 0.0f, 20.0f, 0.0f, glyph);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   glRasterPos2i(130, 20);
   glCopyPixels(140, 140, 110, 110, GL_COLOR);
   glRasterPos2i(150, 150);
