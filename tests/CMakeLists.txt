@@ -24,6 +24,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/install/CMakeLists.txt)
   add_subdirectory(install)
 endif()
 add_subdirectory(trace_browser)  # the HTML stepper in headless Chromium (skips without node/chromium)
+add_subdirectory(fuzz) # libFuzzer targets and their replay tests (tests/fuzz/CMakeLists.txt, docs/robustness.md)
 add_subdirectory(trace)  # the tracer end to end: FIXPIPE_TRACE on unmodified programs, step mode
 add_subdirectory(threads)  # rasterizer threads: identical output for 1, 2, 3 and 8 threads
 add_subdirectory(valgrind)  # memcheck on the unit tests, API programs, threads and heightplot

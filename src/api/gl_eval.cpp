@@ -3,6 +3,7 @@
 // changing the current values.
 #include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "api/api_support.hpp"
@@ -11,6 +12,7 @@ using namespace fixpipe;
 using fixpipe::api::context;
 using fixpipe::api::context_outside_begin_end;
 using fixpipe::api::error;
+using fixpipe::api::saturating_cast;
 
 namespace {
 
@@ -236,10 +238,16 @@ void get_map(GLenum target, GLenum query, T* v) {
     if (!one && !decode_map(target, GL_MAP2_COLOR_4, t)) return error(ctx, GL_INVALID_ENUM);
     if (!v) return;
     const int ti = static_cast<int>(t);
+    // Float state as T; for glGetMapiv a NaN or huge value saturates instead of being undefined
+    // behaviour (found by the gl_stream fuzzer, tests/fuzz/regressions/gl_stream/get_mapiv_nan).
+    const auto out = [](float f) -> T {
+        if constexpr (std::is_integral_v<T>) return saturating_cast<T>(f);
+        else return static_cast<T>(f);
+    };
     switch (query) {
         case GL_COEFF: {
             const std::vector<float>& p = one ? ctx->eval.map1[ti].points : ctx->eval.map2[ti].points;
-            for (std::size_t i = 0; i < p.size(); ++i) v[i] = static_cast<T>(p[i]);
+            for (std::size_t i = 0; i < p.size(); ++i) v[i] = out(p[i]);
             return;
         }
         case GL_ORDER:
@@ -247,10 +255,10 @@ void get_map(GLenum target, GLenum query, T* v) {
             else { v[0] = static_cast<T>(ctx->eval.map2[ti].uorder); v[1] = static_cast<T>(ctx->eval.map2[ti].vorder); }
             return;
         case GL_DOMAIN:
-            if (one) { v[0] = static_cast<T>(ctx->eval.map1[ti].u1); v[1] = static_cast<T>(ctx->eval.map1[ti].u2); }
+            if (one) { v[0] = out(ctx->eval.map1[ti].u1); v[1] = out(ctx->eval.map1[ti].u2); }
             else {
                 const Map2& m = ctx->eval.map2[ti];
-                v[0] = static_cast<T>(m.u1); v[1] = static_cast<T>(m.u2); v[2] = static_cast<T>(m.v1); v[3] = static_cast<T>(m.v2);
+                v[0] = out(m.u1); v[1] = out(m.u2); v[2] = out(m.v1); v[3] = out(m.v2);
             }
             return;
         default: return error(ctx, GL_INVALID_ENUM);

@@ -110,23 +110,35 @@ GLAPI GLuint GLAPIENTRY glGenLists(GLsizei range) {
         return 0;
     }
     if (range == 0) return 0;
-    // The first run of `range` unused names.
-    GLuint first = 1;
-    for (;;) {
-        GLuint k = 0;
-        while (k < static_cast<GLuint>(range) && !ctx->lists.lists.count(first + k)) ++k;
-        if (k == static_cast<GLuint>(range)) break;
-        first += k + 1;
+    // Reserving names costs a map entry each (all sharing one empty list): more than kMaxGenLists
+    // at once is GL_OUT_OF_MEMORY rather than minutes of work and gigabytes (found by the gl_stream
+    // fuzzer, tests/fuzz/regressions/gl_stream/gen_lists_huge).
+    constexpr GLsizei kMaxGenLists = 1 << 20;
+    if (range > kMaxGenLists) {
+        error(ctx, GL_OUT_OF_MEMORY);
+        return 0;
     }
-    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) ctx->lists.lists[first + k] = std::make_shared<DisplayList>();
-    return first;
+    // The first run of `range` unused names: the gaps between the defined names, in order.
+    const auto& lists = ctx->lists.lists;
+    unsigned long long first = 1;
+    for (auto it = lists.lower_bound(1); it != lists.end() && it->first - first < static_cast<unsigned long long>(range);
+         ++it)
+        first = static_cast<unsigned long long>(it->first) + 1;
+    if (first + static_cast<unsigned long long>(range) - 1 > 0xFFFFFFFFull) return 0;  // no such run of names
+    const auto empty = std::make_shared<DisplayList>();
+    for (GLuint k = 0; k < static_cast<GLuint>(range); ++k) ctx->lists.lists[static_cast<GLuint>(first) + k] = empty;
+    return static_cast<GLuint>(first);
 }
 
 GLAPI void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
     if (range < 0) return error(ctx, GL_INVALID_VALUE);
-    for (GLsizei k = 0; k < range; ++k) ctx->lists.lists.erase(list + static_cast<GLuint>(k));
+    // Only the defined names in [list, list + range) are visited, not every name of the range.
+    auto& lists = ctx->lists.lists;
+    const unsigned long long end = static_cast<unsigned long long>(list) + static_cast<unsigned long long>(range);
+    auto it = lists.lower_bound(list);
+    while (it != lists.end() && it->first < end) it = lists.erase(it);
 }
 
 GLAPI GLboolean GLAPIENTRY glIsList(GLuint list) {

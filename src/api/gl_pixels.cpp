@@ -179,8 +179,16 @@ void transfer_color(const PixelTransferState& pt, float rgba[4]) {
 }
 
 long long shift_index(const PixelTransferState& pt, long long v) {
-    v = pt.index_shift >= 0 ? v << pt.index_shift : v >> -pt.index_shift;
-    return v + pt.index_offset;
+    // Wrapping arithmetic (only the low bits of an index are used: maps and stencil mask them), and
+    // shifts of 64 or more saturate: GL_INDEX_SHIFT and GL_INDEX_OFFSET may be any int, and a plain
+    // shift or sum would be undefined behaviour (found by the gl_stream fuzzer,
+    // tests/fuzz/regressions/gl_stream/index_shift_huge).
+    const long long shift = pt.index_shift;
+    unsigned long long u = static_cast<unsigned long long>(v);
+    if (shift >= 64) u = 0;
+    else if (shift >= 0) u <<= shift;
+    else u = static_cast<unsigned long long>(v >> std::min(-shift, 63LL));
+    return static_cast<long long>(u + static_cast<unsigned long long>(static_cast<long long>(pt.index_offset)));
 }
 
 float index_map(const std::vector<float>& map, long long index) {
@@ -261,9 +269,16 @@ int pixel_map_index(GLenum map) {
 }
 
 void pixel_map(GLenum map, GLsizei size, const float* values) {
-    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0 && values && size > 0) {
-        const auto copy = std::make_shared<std::vector<float>>(values, values + size);
-        FIXPIPE_COMPILE_INTO_LIST(pixel_map(map, size, copy->data()));
+    if (Context* lc = current_context(); lc && lc->lists.building && lc->lists.replay_depth == 0) {
+        // Only a valid size is copied (values holds `size` entries only then); an invalid one is
+        // compiled as the error it gives, not read from values (found by the gl_stream fuzzer,
+        // tests/fuzz/regressions/gl_stream/pixel_map_list_huge).
+        if (size < 1 || size > kMaxPixelMapTable) {
+            FIXPIPE_COMPILE_INTO_LIST(pixel_map(map, size, nullptr));
+        } else if (values) {
+            const auto copy = std::make_shared<std::vector<float>>(values, values + size);
+            FIXPIPE_COMPILE_INTO_LIST(pixel_map(map, size, copy->data()));
+        }
     }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
@@ -513,12 +528,16 @@ GLAPI void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat* values) {
 }
 GLAPI void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint* values) {
     get_pixel_map(map, values, [](float v, bool index) {
-        return index ? static_cast<GLuint>(v) : static_cast<GLuint>(std::llround(static_cast<double>(v) * 4294967295.0));
+        return index ? static_cast<GLuint>(saturating_cast<long long>(v))  // low bits; a plain cast of a large or negative value is UB
+                     : static_cast<GLuint>(std::llround(static_cast<double>(v) * 4294967295.0));
     });
 }
 GLAPI void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort* values) {
     get_pixel_map(map, values, [](float v, bool index) {
-        return index ? static_cast<GLushort>(v) : static_cast<GLushort>(std::lround(static_cast<double>(v) * 65535.0));
+        // Index maps hold any GLuint: their low 16 bits (found by the gl_stream fuzzer,
+        // tests/fuzz/regressions/gl_stream/get_pixel_map_usv_large)
+        return index ? static_cast<GLushort>(saturating_cast<long long>(v))
+                     : static_cast<GLushort>(std::lround(static_cast<double>(v) * 65535.0));
     });
 }
 

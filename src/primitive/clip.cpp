@@ -73,11 +73,23 @@ void clip_triangle_user(const PipelineVertex& a, const PipelineVertex& b, const 
         src[n] = src[0];
         const PipelineVertex* prev = &src[0];
         float dp_prev = plane_distance(*prev, plane, user);
+        if (dp_prev != dp_prev) {
+            result.count = 0;
+            return;
+        }
         for (int i = 1; i <= n; ++i) {
             const PipelineVertex& cur = src[i];
             const float dp = plane_distance(cur, plane, user);
-            if (!(dp_prev < 0.0f)) dst[out_count++] = *prev;
-            if (different_signs(dp, dp_prev)) {
+            // A convex polygon gains at most one vertex per plane. A NaN distance (from positions
+            // near FLT_MAX) breaks that: such a primitive is dropped, and the count stays within
+            // the lists whatever the inputs (found by the gl_stream fuzzer).
+            const bool keep = !(dp_prev < 0.0f), cross = different_signs(dp, dp_prev);
+            if (dp != dp || out_count + keep + cross > kMaxClippedVertices) {
+                result.count = 0;
+                return;
+            }
+            if (keep) dst[out_count++] = *prev;
+            if (cross) {
                 PipelineVertex& nv_out = dst[out_count++];
                 if (dp < 0.0f) {
                     const float t = dp / (dp - dp_prev);

@@ -42,6 +42,7 @@ void rasterize_line(const PipelineVertex& a, const PipelineVertex& b, const Pixe
 
 template <class Sink>
 void rasterize_point(const PipelineVertex& v, const PixelRect& clip, const PointOptions& opt, const Sink& sink) {
+    if (!drawable_position(v.window[0], v.window[1])) return;  // e.g. a denormal w (raster_common.hpp)
     // GL_POINT_SMOOTH (issue 6): a hard-edged disc (raster/smooth_point.hpp).
     const PixelRect r = opt.smooth ? smooth_point_rect(v.window[0], v.window[1], opt.size)
                                    : aliased_point_rect(v.window[0], v.window[1], opt.size);

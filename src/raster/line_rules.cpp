@@ -58,13 +58,9 @@ bool setup_aliased_line(float x0, float y0, float x1, float y1, float width, Ali
     out.dy = dy;
     out.bbox = {0, 0, 0, 0};
     if (len2 == 0.0f) return false;
-    // Clipping keeps real endpoints near the viewport, but a clipped segment whose direction
-    // overflowed (endpoints near +-FLT_MAX) comes back NaN or infinite: such a line is not drawn,
+    // A segment whose endpoints came back NaN or huge from clipping is not drawn (raster_common.hpp),
     // rather than snapped to the 24.8 fixed-point corners (where it would overflow int).
-    constexpr float kMaxCoord = 1 << 22;
-    if (!(std::fabs(x0) < kMaxCoord && std::fabs(y0) < kMaxCoord && std::fabs(x1) < kMaxCoord &&
-          std::fabs(y1) < kMaxCoord))
-        return false;
+    if (!drawable_position(x0, y0) || !drawable_position(x1, y1)) return false;
 
     const float w = width < 1.0f ? 1.0f : width;
     const int fixed_width = kSubpixel * static_cast<int>(std::round(w));

@@ -17,6 +17,7 @@ template <class Sink>
 void rasterize_smooth_line(const PipelineVertex& a, const PipelineVertex& b, const PixelRect& clip,
                            const LineOptions& opt, const Sink& sink) {
     const float x0 = a.window[0], y0 = a.window[1], x1 = b.window[0], y1 = b.window[1];
+    if (!drawable_position(x0, y0) || !drawable_position(x1, y1)) return;  // raster_common.hpp
     const float dx = x1 - x0, dy = y1 - y0;
     const float len = std::sqrt(dx * dx + dy * dy);
     if (!(len > 0.0f)) return;

@@ -141,6 +141,9 @@ struct TriangleSetup {
 inline TriangleFate setup_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
                                    const PixelRect& clip, const TriangleOptions& opt, TriangleSetup& ts) {
     SnappedTriangle& t = ts.t;
+    if (!drawable_position(a.window[0], a.window[1]) || !drawable_position(b.window[0], b.window[1]) ||
+        !drawable_position(c.window[0], c.window[1]))
+        return TriangleFate::ZeroArea;  // not finite, or too far out to snap (raster_common.hpp)
     t = snap_triangle(a, b, c);
     if (t.area == 0) return TriangleFate::ZeroArea;
     if (!triangle_facing(t.area, opt, ts.front)) return TriangleFate::Culled;
