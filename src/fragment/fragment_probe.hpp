@@ -18,6 +18,7 @@ struct TextureUnitProbe {
     float rho2 = 0.0f;              // squared scale factor of the fragment's 2x2 quad
     QuadLod lod;                    // minify?, levels and level weight
     float texel[4] = {0, 0, 0, 0};  // the filtered texel
+    TextureLookup lookup;           // the texels it was filtered from, with the weights
     float env_result[4] = {0, 0, 0, 0};  // the colour after this unit's environment
 };
 

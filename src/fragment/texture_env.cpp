@@ -243,7 +243,6 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
         const bool lod = sampler_needs_lod(u.sampler);
         int quad_x = -1;
         QuadLod q;
-        float rho2 = 0.0f;
         const float qy = static_cast<float>(span.row & ~1);
         for (std::uint64_t m = mask; m; m &= m - 1) {
             const int i = std::countr_zero(m);
@@ -251,24 +250,28 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
             const float sc = span.varying[slot][i] * rq, tc = span.varying[slot + 1][i] * rq;
             if (lod && ((span.x + i) & ~1) != quad_x) {
                 quad_x = (span.x + i) & ~1;
-                q = quad_lod(u, span, slot, quad_x, qy, &rho2);
+                q = quad_lod(u, span, slot, quad_x, qy, nullptr);
             }
             sample_texture(u.sampler, sc, tc, q, texel[k][i]);
-            if (probe && i == 0) {  // the tracer's one-pixel span
-                TextureUnitProbe& p = probe->unit[k];
-                p.unit = u.unit;
-                for (int c = 0; c < 4; ++c) p.coord[c] = span.varying[slot + c][0];
-                p.s = sc;
-                p.t = tc;
-                p.has_lod = lod;
-                p.rho2 = rho2;
-                p.lod = q;
-                for (int c = 0; c < 4; ++c) p.texel[c] = texel[k][0][c];
-            }
+        }
+        // The tracer's one-pixel span (fragment 0): the same values, and what the lookup read.
+        // Outside the loops, so that untraced spans test `probe` once per unit, not per fragment.
+        if (probe && (mask & 1u)) {
+            TextureUnitProbe& p = probe->unit[k];
+            p.unit = u.unit;
+            for (int c = 0; c < 4; ++c) p.coord[c] = span.varying[slot + c][0];
+            p.s = span.varying[slot][0] / span.varying[slot + 3][0];
+            p.t = span.varying[slot + 1][0] / span.varying[slot + 3][0];
+            p.has_lod = lod;
+            if (lod) p.lod = quad_lod(u, span, slot, span.x & ~1, qy, &p.rho2);
+            for (int c = 0; c < 4; ++c) p.texel[c] = texel[k][0][c];
+            describe_texture_lookup(u.sampler, p.s, p.t, p.lod, p.lookup);
         }
     }
     if (probe) probe->count = stage.count;
     const float* units[limits::kTextureUnits] = {};
+    float traced_prev[4] = {0, 0, 0, 0};  // the tracer's fragment 0 before the environments
+    if (probe) for (int c = 0; c < 4; ++c) traced_prev[c] = rgba[c][0];
     for (std::uint64_t m = mask; m; m &= m - 1) {
         const int i = std::countr_zero(m);
         const float primary[4] = {span.varying[kVaryingColor][i], span.varying[kVaryingColor + 1][i],
@@ -279,9 +282,18 @@ void apply_texturing(const TextureStage& stage, const FragmentSpan& span, std::u
             float out[4];
             apply_combine(stage.units[k].env, texel[k][i], prev, primary, units, out);
             for (int c = 0; c < 4; ++c) prev[c] = out[c];
-            if (probe && i == 0) for (int c = 0; c < 4; ++c) probe->unit[k].env_result[c] = out[c];
         }
         for (int c = 0; c < 4; ++c) rgba[c][i] = prev[c];
+    }
+    // The tracer: each unit's environment result for fragment 0, by the same calls again.
+    if (probe && (mask & 1u)) {
+        const float primary[4] = {span.varying[kVaryingColor][0], span.varying[kVaryingColor + 1][0],
+                                  span.varying[kVaryingColor + 2][0], span.varying[kVaryingColor + 3][0]};
+        for (int k = 0; k < stage.count; ++k) units[stage.units[k].unit] = texel[k][0];
+        for (int k = 0; k < stage.count; ++k) {
+            apply_combine(stage.units[k].env, texel[k][0], traced_prev, primary, units, probe->unit[k].env_result);
+            for (int c = 0; c < 4; ++c) traced_prev[c] = probe->unit[k].env_result[c];
+        }
     }
 }
 

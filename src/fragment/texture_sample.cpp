@@ -352,33 +352,98 @@ QuadLod select_lod(const SamplerState& s, float rho2) {
     return q;
 }
 
-void sample_texture(const SamplerState& s, float sc, float tc, const QuadLod& lod, float out[4]) {
+namespace {
+
+// Which image filter and which levels a lookup uses (GL 1.5 section 3.8.8/3.8.9, as llvmpipe
+// decides): shared by the lookup and by its description for the tracer.
+struct LookupPlan {
+    bool linear = false;
+    int level0 = 0, level1 = 0;
+    bool blend = false;  // between level0 and level1 (LINEAR_MIPMAP_* with a non-zero weight)
+};
+
+LookupPlan plan_lookup(const SamplerState& s, const QuadLod& lod) {
     const bool min_linear = image_filter_linear(s.min_filter);
     const bool mag_linear = s.mag_filter == TexFilter::Linear;
-    bool linear = min_linear;
+    LookupPlan p;
+    p.linear = min_linear;
     int mip = mip_mode(s.min_filter);
-    int level0 = lod.level0, level1 = lod.level1;
+    p.level0 = lod.level0;
+    p.level1 = lod.level1;
     if (min_linear != mag_linear && !lod.minify) {
-        linear = mag_linear;
+        p.linear = mag_linear;
         mip = 0;
     }
-    if (mip == 0) level0 = s.first;
-    const bool blend = mip == 2 && (s.fixed_point ? lod.weight8 > 0 : lod.weight > 0.0f);
+    if (mip == 0) p.level0 = s.first;
+    p.blend = mip == 2 && (s.fixed_point ? lod.weight8 > 0 : lod.weight > 0.0f);
+    return p;
+}
+
+}  // namespace
+
+void sample_texture(const SamplerState& s, float sc, float tc, const QuadLod& lod, float out[4]) {
+    const LookupPlan p = plan_lookup(s, lod);
     if (s.fixed_point) {
         std::uint8_t c0[4];
-        sample_level_fixed(s, s.level[level0], linear, sc, tc, c0);
-        if (blend) {
+        sample_level_fixed(s, s.level[p.level0], p.linear, sc, tc, c0);
+        if (p.blend) {
             std::uint8_t c1[4];
-            sample_level_fixed(s, s.level[level1], linear, sc, tc, c1);
+            sample_level_fixed(s, s.level[p.level1], p.linear, sc, tc, c1);
             for (int c = 0; c < 4; ++c) c0[c] = texsample::lerp8(c0[c], c1[c], lod.weight8);
         }
         for (int c = 0; c < 4; ++c) out[c] = ubyte_to_float_tex(c0[c]);
     } else {
-        sample_level_float(s, s.level[level0], linear, sc, tc, out);
-        if (blend) {
+        sample_level_float(s, s.level[p.level0], p.linear, sc, tc, out);
+        if (p.blend) {
             float c1[4];
-            sample_level_float(s, s.level[level1], linear, sc, tc, c1);
+            sample_level_float(s, s.level[p.level1], p.linear, sc, tc, c1);
             for (int c = 0; c < 4; ++c) out[c] = lerpf(out[c], c1[c], lod.weight);
+        }
+    }
+}
+
+void describe_texture_lookup(const SamplerState& s, float sc, float tc, const QuadLod& lod, TextureLookup& out) {
+    const LookupPlan p = plan_lookup(s, lod);
+    out = TextureLookup{};
+    out.fixed_point = s.fixed_point;
+    out.linear = p.linear;
+    out.level_weight = p.blend ? (s.fixed_point ? static_cast<float>(lod.weight8) / 256.0f : lod.weight) : 0.0f;
+    const int levels[2] = {p.level0, p.level1};
+    out.levels = p.blend ? 2 : 1;
+    for (int k = 0; k < out.levels; ++k) {
+        const SamplerLevel& l = s.level[levels[k]];
+        LevelLookup& d = out.level[k];
+        d.level = levels[k];
+        int i[2], j[2] = {0, 0};
+        if (!p.linear) {
+            i[0] = s.fixed_point ? texsample::nearest_fixed(sc, l.width, s.wrap_s) : texsample::nearest_float(sc, l.width, s.wrap_s);
+            if (s.is_2d)
+                j[0] = s.fixed_point ? texsample::nearest_fixed(tc, l.height, s.wrap_t)
+                                     : texsample::nearest_float(tc, l.height, s.wrap_t);
+            d.count = 1;
+        } else if (s.fixed_point) {
+            int ws = 0, wt = 0;
+            texsample::linear_fixed(sc, l.width, s.wrap_s, i[0], i[1], ws);
+            if (s.is_2d) texsample::linear_fixed(tc, l.height, s.wrap_t, j[0], j[1], wt);
+            d.weight_s = static_cast<float>(ws) / 256.0f;
+            d.weight_t = static_cast<float>(wt) / 256.0f;
+            d.count = s.is_2d ? 4 : 2;
+        } else {
+            texsample::linear_float(sc, l.width, s.wrap_s, i[0], i[1], d.weight_s);
+            if (s.is_2d) texsample::linear_float(tc, l.height, s.wrap_t, j[0], j[1], d.weight_t);
+            d.count = s.is_2d ? 4 : 2;
+        }
+        for (int n = 0; n < d.count; ++n) {
+            TexelFetch& f = d.texel[n];
+            f.i = i[n & 1];
+            f.j = j[n >> 1];
+            if (s.fixed_point) {
+                std::uint8_t c8[4];
+                fetch8(l, f.i, f.j, c8);
+                for (int c = 0; c < 4; ++c) f.rgba[c] = ubyte_to_float_tex(c8[c]);
+            } else {
+                fetchf(s, l, f.i, f.j, f.rgba);
+            }
         }
     }
 }

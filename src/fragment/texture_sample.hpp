@@ -55,6 +55,27 @@ bool sampler_needs_lod(const SamplerState& s);
 // One texture lookup; out is RGBA in [0, 1].
 void sample_texture(const SamplerState& s, float sc, float tc, const QuadLod& lod, float out[4]);
 
+// What that lookup reads, for the tracer: per level used, the texels (column i, row j, value) and
+// the filter weights toward the second column and row (LINEAR; NEAREST reads one texel), and the
+// weight between the two levels. Texel order: (i0, j0), (i1, j0), (i0, j1), (i1, j1).
+struct TexelFetch {
+    int i = 0, j = 0;
+    float rgba[4] = {0, 0, 0, 0};
+};
+struct LevelLookup {
+    int level = 0;
+    int count = 0;
+    float weight_s = 0, weight_t = 0;
+    TexelFetch texel[4];
+};
+struct TextureLookup {
+    bool fixed_point = true, linear = false;
+    int levels = 0;
+    float level_weight = 0;
+    LevelLookup level[2];
+};
+void describe_texture_lookup(const SamplerState& s, float sc, float tc, const QuadLod& lod, TextureLookup& out);
+
 // Exposed for the unit tests.
 namespace texsample {
 float fast_log2(float x);

@@ -276,6 +276,21 @@ Json history_json(const HistoryEntry& e) {
                 t["level_weight"] = shortest(u.lod.weight);
             }
             t["texel"] = floats(u.texel, 4);
+            t["filter"] = u.lookup.linear ? "linear" : "nearest";
+            if (u.lookup.levels == 2) t["level_blend"] = shortest(u.lookup.level_weight);
+            Json looks = Json::array();
+            for (int l = 0; l < u.lookup.levels; ++l) {
+                const LevelLookup& d = u.lookup.level[l];
+                Json lj;
+                lj["level"] = d.level;
+                if (u.lookup.linear) lj["weights"] = {shortest(d.weight_s), shortest(d.weight_t)};
+                Json texels = Json::array();
+                for (int n = 0; n < d.count; ++n)
+                    texels.push_back({{"i", d.texel[n].i}, {"j", d.texel[n].j}, {"rgba", floats(d.texel[n].rgba, 4)}});
+                lj["texels"] = texels;
+                looks.push_back(lj);
+            }
+            t["fetched"] = looks;
             t["texenv"] = floats(u.env_result, 4);
             units.push_back(t);
         }
@@ -629,6 +644,16 @@ std::string trace_text(const TraceRecorder& r) {
                 o << "     texture " << t.unit << "    (s/q, t/q) = (" << t.s << ", " << t.t << ")";
                 if (t.has_lod) o << ", rho^2 = " << t.rho2 << ", levels " << t.lod.level0 << "/" << t.lod.level1;
                 o << ", texel " << fmt(t.texel, 4) << " -> texenv " << fmt(t.env_result, 4) << "\n";
+                for (int l = 0; l < t.lookup.levels; ++l) {
+                    const LevelLookup& d = t.lookup.level[l];
+                    o << "                  level " << d.level << " (" << (t.lookup.linear ? "linear" : "nearest");
+                    if (t.lookup.linear) o << ", weights " << d.weight_s << " toward the second column, " << d.weight_t << " toward the second row";
+                    o << "):";
+                    for (int n = 0; n < d.count; ++n)
+                        o << " [" << d.texel[n].i << "," << d.texel[n].j << "] " << fmt(d.texel[n].rgba, 4);
+                    o << "\n";
+                }
+                if (t.lookup.levels == 2) o << "                  levels blended with weight " << t.lookup.level_weight << "\n";
             }
             if (f.color_sum) o << "     colour sum   + secondary = " << fmt(f.after_color_sum, 4) << "\n";
             if (f.fogged) o << "     fog          c = f C + (1 - f) C_fog, coordinate " << f.fog_coord << " -> " << fmt(f.after_fog, 4) << "\n";

@@ -306,6 +306,15 @@ TEST_CASE("trace: blending, lighting and texturing terms are the ones that produ
     const Json& texel = unit["texel"];
     const Json& written = h[3]["color_after"];
     for (int ch = 0; ch < 3; ++ch) CHECK(std::lround(texel[ch].get<float>() * 255.0f) == written[ch].get<int>());
+    // NEAREST: the one texel the lookup read is the filtered texel, and it is one of the image's.
+    CHECK(unit["filter"] == "nearest");
+    REQUIRE(unit["fetched"].size() == 1);
+    REQUIRE(unit["fetched"][0]["texels"].size() == 1);
+    const Json& fetched = unit["fetched"][0]["texels"][0];
+    CHECK(fetched["rgba"] == texel);
+    const int ti = fetched["i"], tj = fetched["j"];
+    REQUIRE((ti >= 0 && ti < 2 && tj >= 0 && tj < 2));
+    CHECK(std::lround(fetched["rgba"][0].get<float>() * 255.0f) == tex[(tj * 2 + ti) * 4]);
     const std::uint8_t* fb = c.at(32, 32);
     CHECK(written == Json({fb[0], fb[1], fb[2], fb[3]}));
     CHECK(t["pixels"][0]["final"] == written);
