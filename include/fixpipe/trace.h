@@ -2,7 +2,7 @@
  *
  * The GL_EXTENSIONS string lists GL_FIXPIPE_trace where they exist (only in fixpipe); then reach
  * them with OSMesaGetProcAddress("glTraceBeginFIXPIPE"), or include this header and link
- * libfixpipe. (Check the extension first: Mesa returns a stub for any unknown gl* name.)
+ * libfixpipe. (Check the extension first: Mesa returns an entry point for any gl* name, known or not.)
  *
  *   glTraceBeginFIXPIPE(spec)   start tracing the current context; spec has the syntax of the
  *                               FIXPIPE_TRACE variable, e.g. "out=t.html;pixel=320,240;limit=500".

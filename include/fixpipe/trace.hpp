@@ -47,7 +47,7 @@ class Session {
 public:
     explicit Session(const Options& options) : Session(options.spec()) {}
     explicit Session(const std::string& spec) {
-        // Mesa hands out a stub for any gl* name, so ask for the extension, as GL programs do.
+        // Mesa hands out a dispatch entry for any gl* name, so ask for the extension, as GL programs do.
         const GLubyte* ext = glGetString(GL_EXTENSIONS);
         if (!ext || !std::strstr(reinterpret_cast<const char*>(ext), "GL_FIXPIPE_trace")) {
             message_ = ext ? "tracing needs fixpipe (this GL has no GL_FIXPIPE_trace extension)" : "no current GL context";

@@ -104,6 +104,30 @@ void set_unpack(const UnpackState& s) {
 
 const UnpackState kTight{1, 0, 0, 0, GL_FALSE};
 
+// Level 0 of the bound texture as tight 8-bit RGBA. The whole pack state is made tight for the
+// read-back and restored after it (not only the alignment: the caller's GL_PACK_SKIP_PIXELS or
+// ROW_LENGTH would move it past `out`; found by the gl_stream fuzzer,
+// tests/fuzz/regressions/gl_stream/glu_mipmaps_1d_pack_skip).
+void read_level0_rgba8(GLenum target, std::uint8_t* out) {
+    GLint pack_alignment = 4, pack_row = 0, pack_skip_r = 0, pack_skip_p = 0, pack_swap = 0;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
+    glGetIntegerv(GL_PACK_ROW_LENGTH, &pack_row);
+    glGetIntegerv(GL_PACK_SKIP_ROWS, &pack_skip_r);
+    glGetIntegerv(GL_PACK_SKIP_PIXELS, &pack_skip_p);
+    glGetIntegerv(GL_PACK_SWAP_BYTES, &pack_swap);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_PACK_SWAP_BYTES, GL_FALSE);
+    glGetTexImage(target, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment);
+    glPixelStorei(GL_PACK_ROW_LENGTH, pack_row);
+    glPixelStorei(GL_PACK_SKIP_ROWS, pack_skip_r);
+    glPixelStorei(GL_PACK_SKIP_PIXELS, pack_skip_p);
+    glPixelStorei(GL_PACK_SWAP_BYTES, pack_swap);
+}
+
 // True when level 0 of target now has the given size. glTexImage can fail (its error stays for
 // glGetError) and leave an older, larger image, which glGetTexImage would then write into a buffer
 // sized for this one (found by the gl_stream fuzzer,
@@ -306,26 +330,7 @@ GLint build_1d(GLenum target, GLint internal_format, GLsizei width, GLenum forma
         glTexImage1D(target, 0, internal_format, width, 0, format, type, data);
         if (!level0_is(target, width, 1)) return 0;  // the GL error is recorded
         std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * 4);
-        // The whole pack state is made tight for the read-back (not only the alignment: the caller's
-        // GL_PACK_SKIP_PIXELS or ROW_LENGTH would move it past `rgba`; found by the gl_stream fuzzer,
-        // tests/fuzz/regressions/gl_stream/glu_mipmaps_1d_pack_skip).
-        GLint pack_alignment = 4, pack_row = 0, pack_skip_r = 0, pack_skip_p = 0, pack_swap = 0;
-        glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
-        glGetIntegerv(GL_PACK_ROW_LENGTH, &pack_row);
-        glGetIntegerv(GL_PACK_SKIP_ROWS, &pack_skip_r);
-        glGetIntegerv(GL_PACK_SKIP_PIXELS, &pack_skip_p);
-        glGetIntegerv(GL_PACK_SWAP_BYTES, &pack_swap);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-        glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-        glPixelStorei(GL_PACK_SWAP_BYTES, GL_FALSE);
-        glGetTexImage(target, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-        glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment);
-        glPixelStorei(GL_PACK_ROW_LENGTH, pack_row);
-        glPixelStorei(GL_PACK_SKIP_ROWS, pack_skip_r);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, pack_skip_p);
-        glPixelStorei(GL_PACK_SWAP_BYTES, pack_swap);
+        read_level0_rgba8(target, rgba.data());
         n = 4;
         up_format = GL_RGBA;
         cur.resize(rgba.size());
@@ -374,23 +379,7 @@ GLint build_mipmaps(GLenum target, bool two_d, GLint internal_format, GLsizei wi
         else glTexImage1D(target, 0, internal_format, width, 0, format, type, data);
         if (!level0_is(target, width, two_d ? height : 1)) return 0;  // the GL error is recorded
         im = Image8{width, height, 4, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4)};
-        GLint pack_alignment = 4, pack_row = 0, pack_skip_r = 0, pack_skip_p = 0, pack_swap = 0;
-        glGetIntegerv(GL_PACK_ALIGNMENT, &pack_alignment);
-        glGetIntegerv(GL_PACK_ROW_LENGTH, &pack_row);
-        glGetIntegerv(GL_PACK_SKIP_ROWS, &pack_skip_r);
-        glGetIntegerv(GL_PACK_SKIP_PIXELS, &pack_skip_p);
-        glGetIntegerv(GL_PACK_SWAP_BYTES, &pack_swap);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glPixelStorei(GL_PACK_ROW_LENGTH, 0);
-        glPixelStorei(GL_PACK_SKIP_ROWS, 0);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
-        glPixelStorei(GL_PACK_SWAP_BYTES, GL_FALSE);
-        glGetTexImage(target, 0, GL_RGBA, GL_UNSIGNED_BYTE, im.data.data());
-        glPixelStorei(GL_PACK_ALIGNMENT, pack_alignment);
-        glPixelStorei(GL_PACK_ROW_LENGTH, pack_row);
-        glPixelStorei(GL_PACK_SKIP_ROWS, pack_skip_r);
-        glPixelStorei(GL_PACK_SKIP_PIXELS, pack_skip_p);
-        glPixelStorei(GL_PACK_SWAP_BYTES, pack_swap);
+        read_level0_rgba8(target, im.data.data());
         up_format = GL_RGBA;
     }
     set_unpack(kTight);
