@@ -247,6 +247,9 @@ private:
                        const raster::TriangleOptions& opt) {
         if (s_.select_feedback) {  // GL_SELECT / GL_FEEDBACK: report what survives culling
             bool front = true;
+            if (!raster::drawable_position(a.window[0], a.window[1]) || !raster::drawable_position(b.window[0], b.window[1]) ||
+                !raster::drawable_position(c.window[0], c.window[1]))
+                return;  // not finite or too far out to snap, as the rasterizer drops it
             if (raster::triangle_facing(raster::snap_triangle(a, b, c).area, opt, front))
                 s_.select_feedback->triangle(a, b, c);
             return;
