@@ -77,6 +77,10 @@ struct ListRecordingPause {
 
 // Send the vertices collected by immediate mode down the pipeline (api/draw_dispatch.cpp).
 void flush_immediate(Context& ctx, bool final_flush);
+// Draws everything the context's deferred frame holds (raster/scene.hpp). Called before anything
+// reads or writes the framebuffer outside the draw path, before texture images change, and where
+// GL makes the pixels observable (glFinish, glFlush, OSMesa buffer access).
+void flush_rendering(Context& ctx);
 
 // The tracer (api/gl_trace.cpp): start the FIXPIPE_TRACE trace of a context being made current,
 // write and drop a context's trace, and tell it of framebuffer writes outside the fragment

@@ -7,6 +7,7 @@
 #include "primitive/assembly.hpp"
 #include "api/fragment_dispatch.hpp"
 #include "api/gl_texture.hpp"
+#include "raster/scene.hpp"
 #include "raster/thread_pool.hpp"
 #include "trace/trace_recorder.hpp"
 #include "vertex/transform.hpp"
@@ -200,28 +201,47 @@ void run_vertex_stage_for_batch(const VertexStageState& vs, const VertexBatch& b
             if (alias[k] != k) out[k] = out[alias[k]];
 }
 
+raster::Scene& scene_of(Context& ctx) {
+    if (!ctx.scene) ctx.scene = std::make_shared<raster::Scene>();
+    return *ctx.scene;
+}
+
 void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     static thread_local LightingSetup lighting;
-    static thread_local std::vector<PipelineVertex> processed;
+    raster::Scene& scene = scene_of(ctx);
+    // The processed vertices stay in the scene for as long as binned triangles point into them.
+    std::vector<PipelineVertex> processed = scene.take_vertex_array();
     const VertexStageState vs = vertex_stage_state(ctx, lighting);
     run_vertex_stage_for_batch(vs, batch, processed);
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);
+    ps.framebuffer_width = ctx.framebuffer.width();
+    ps.framebuffer_height = ctx.framebuffer.height();
     if (ctx.select_feedback.mode != RenderMode::Render) {
         ctx.select_feedback.framebuffer_height = ctx.framebuffer.height();
         ps.select_feedback = &ctx.select_feedback;
     }
-    // Tracing (src/trace): decided here, once per batch.
+    // Tracing (src/trace): decided here, once per batch. A traced batch is drawn at once, on the
+    // pixels of everything drawn before it.
     trace::TraceRecorder* recorder = ctx.trace && ctx.trace->active() && !ps.select_feedback ? ctx.trace.get() : nullptr;
     if (recorder) {
+        scene.rasterize();
         recorder->begin_batch(ctx.framebuffer, batch, processed, vs, ps.viewport, mode, ctx.immediate.continuing, ctx.immediate.indexed);
         ps.trace = recorder;
         ps.framebuffer = &ctx.framebuffer;
+    } else if (!ps.select_feedback) {
+        ps.scene = &scene;
     }
     assemble_and_draw(ps, mode, processed);
     if (recorder) recorder->end_batch(ctx.framebuffer);
+    if (ps.scene) {
+        scene.keep_vertex_array(std::move(processed));
+        if (scene.full()) scene.rasterize();
+    } else {
+        scene.keep_spare(std::move(processed));
+    }
 }
 
 }  // namespace
@@ -235,6 +255,10 @@ PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv) {
     std::vector<PipelineVertex> out;
     run_vertex_stage(vertex_stage_state(ctx, lighting), VertexBatch{sv}, out);
     return out[0];
+}
+
+void flush_rendering(Context& ctx) {
+    if (ctx.scene) ctx.scene->rasterize();
 }
 
 void flush_immediate(Context& ctx, bool final_flush) {

@@ -70,6 +70,7 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     if (!ctx) return;
     const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~known) return error(ctx, GL_INVALID_VALUE);
+    fixpipe::api::flush_rendering(*ctx);
     Framebuffer& fb = ctx->framebuffer;
     const ClearRegion r = clear_region(*ctx);
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(fb.color, r, ctx->color.clear_value, ctx->color.write_mask);
@@ -97,6 +98,7 @@ GLAPI void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei heig
     if (f == PixelFormat::DepthComponent && ctx->framebuffer.depth.format == DepthFormat::None)
         return error(ctx, GL_INVALID_OPERATION);
     if (!pixels || !ctx->framebuffer.color.pixels) return;
+    fixpipe::api::flush_rendering(*ctx);
     const PackLayout pack{ctx->pack.alignment, ctx->pack.row_length, ctx->pack.skip_pixels, ctx->pack.skip_rows};
     read_pixels(ctx->framebuffer, x, y, width, height, f, t, pack, pixels);
 }
@@ -120,6 +122,7 @@ GLAPI void GLAPIENTRY glAccum(GLenum op, GLfloat value) {
     Framebuffer& fb = ctx->framebuffer;
     if (!fb.accum.present) return error(ctx, GL_INVALID_OPERATION);
     if (!fb.color.pixels) return;
+    fixpipe::api::flush_rendering(*ctx);
     ClearRegion r = clear_region(*ctx);
     const ColorBuffer& cb = fb.color;
     auto clamp1 = [](float v) { return std::clamp(v, -1.0f, 1.0f); };

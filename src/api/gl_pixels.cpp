@@ -375,6 +375,7 @@ GLAPI void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLf
     if (width < 0 || height < 0) return error(ctx, GL_INVALID_VALUE);
     RasterPosState& rp = ctx->fragment_ops.raster_pos;
     if (!rp.valid) return;
+    fixpipe::api::flush_rendering(*ctx);
     // The lower-left corner, as Mesa places it: floor(raster position + 1e-4 - origin). A NaN,
     // infinite or far-away corner draws nothing (converting it to int would be undefined behaviour;
     // found by the gl_stream fuzzer, tests/fuzz/regressions/gl_stream/bitmap_nan_origin).
@@ -425,6 +426,7 @@ GLAPI void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format,
         return error(ctx, GL_INVALID_OPERATION);
     const RasterPosState& rp = ctx->fragment_ops.raster_pos;
     if (!rp.valid || !pixels || width == 0 || height == 0 || !ctx->framebuffer.color.pixels) return;
+    fixpipe::api::flush_rendering(*ctx);
     Unpacked img;
     unpack_image(*ctx, width, height, f, type, pixels, img);
     // Mesa rounds the raster position to the nearest pixel corner.
@@ -450,6 +452,7 @@ GLAPI void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei heig
         return error(ctx, GL_INVALID_OPERATION);
     const RasterPosState& rp = ctx->fragment_ops.raster_pos;
     if (!rp.valid || width == 0 || height == 0 || !fb.color.pixels) return;
+    fixpipe::api::flush_rendering(*ctx);
     // Read the whole source first (source and destination may overlap). Only the part of the source
     // inside the framebuffer is read and drawn, at its place in the destination (copies from outside
     // the window are undefined, GL 1.5 section 4.3.3; Mesa's st_CopyPixels clips the same way): a huge

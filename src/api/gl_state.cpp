@@ -276,8 +276,13 @@ GLAPI void GLAPIENTRY glHint(GLenum target, GLenum mode) {
 GLAPI void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) { set_pixel_store(pname, param); }
 GLAPI void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) { set_pixel_store(pname, param); }
 
-// Rendering is synchronous: by the time a draw call returns, its pixels are in the caller's buffer.
-GLAPI void GLAPIENTRY glFlush(void) { (void)context_outside_begin_end(); }
-GLAPI void GLAPIENTRY glFinish(void) { (void)context_outside_begin_end(); }
+// Rendering is deferred (raster/scene.hpp): both draw everything binned, so that the pixels are
+// in the caller's buffer when they return.
+GLAPI void GLAPIENTRY glFlush(void) {
+    if (Context* ctx = context_outside_begin_end()) fixpipe::api::flush_rendering(*ctx);
+}
+GLAPI void GLAPIENTRY glFinish(void) {
+    if (Context* ctx = context_outside_begin_end()) fixpipe::api::flush_rendering(*ctx);
+}
 
 }  // extern "C"

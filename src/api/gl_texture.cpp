@@ -184,6 +184,8 @@ void tex_image(GLenum target_enum, int dims, GLint level, GLint internal_format,
     }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
+    // Binned primitives may sample this texture or be read by a copy (raster/scene.hpp).
+    fixpipe::api::flush_rendering(*ctx);
     TextureTarget target;
     bool proxy;
     if (!decode_target(target_enum, target, proxy) || (dims == 1) != (target == TextureTarget::Tex1D))
@@ -228,6 +230,8 @@ void tex_sub_image(GLenum target_enum, int dims, GLint level, GLint x, GLint y, 
     }
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
+    // Binned primitives may sample this texture or be read by a copy (raster/scene.hpp).
+    fixpipe::api::flush_rendering(*ctx);
     TextureTarget target;
     bool proxy;
     if (!decode_target(target_enum, target, proxy) || proxy || (dims == 1) != (target == TextureTarget::Tex1D))
@@ -277,6 +281,8 @@ void copy_tex_image(GLenum target_enum, int dims, GLint level, GLenum internal_f
     FIXPIPE_COMPILE_INTO_LIST(copy_tex_image(target_enum, dims, level, internal_format, x, y, w, h, border));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
+    // Binned primitives may sample this texture or be read by a copy (raster/scene.hpp).
+    fixpipe::api::flush_rendering(*ctx);
     TextureTarget target;
     bool proxy;
     if (!decode_target(target_enum, target, proxy) || proxy || (dims == 1) != (target == TextureTarget::Tex1D))
@@ -299,6 +305,8 @@ void copy_tex_sub_image(GLenum target_enum, int dims, GLint level, GLint xoff, G
     FIXPIPE_COMPILE_INTO_LIST(copy_tex_sub_image(target_enum, dims, level, xoff, yoff, x, y, w, h));
     Context* ctx = context_outside_begin_end();
     if (!ctx) return;
+    // Binned primitives may sample this texture or be read by a copy (raster/scene.hpp).
+    fixpipe::api::flush_rendering(*ctx);
     TextureTarget target;
     bool proxy;
     if (!decode_target(target_enum, target, proxy) || proxy || (dims == 1) != (target == TextureTarget::Tex1D))
@@ -754,6 +762,7 @@ GLAPI void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint* textures) {
     if (!ctx) return;
     if (n < 0) return error(ctx, GL_INVALID_VALUE);
     if (!textures) return;
+    fixpipe::api::flush_rendering(*ctx);  // binned primitives may sample these textures
     for (GLsizei i = 0; i < n; ++i) {
         const GLuint name = textures[i];
         if (name == 0 || !ctx->texture.find(name)) continue;

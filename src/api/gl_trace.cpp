@@ -51,6 +51,7 @@ void write_all_at_exit() {
 }
 
 void start(Context& ctx, const trace::TraceConfig& cfg) {
+    flush_rendering(ctx);  // the recording starts on the pixels of everything drawn before
     ctx.trace = std::make_shared<trace::TraceRecorder>(cfg);
     std::lock_guard<std::mutex> lock(registry().mutex);
     registry().traces.push_back(ctx.trace);
@@ -140,6 +141,7 @@ GLAPI GLboolean GLAPIENTRY glTraceEndFIXPIPE(void) {
         return GL_FALSE;
     }
     std::string error;
+    api::flush_rendering(*ctx);
     const bool ok = ctx->trace->write(&ctx->framebuffer, error);  // the buffer is bound: read it
     ctx->trace.reset();
     if (!ok) api::t_message = error;

@@ -112,6 +112,7 @@ GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
         const std::lock_guard<std::mutex> lock(g_live_mutex);
         if (!ctx || live_contexts().erase(ctx) == 0) return;  // NULL, or destroyed already
     }
+    fixpipe::api::flush_rendering(*ctx->gl);  // what is binned goes to the buffer first
     fixpipe::api::finish_trace(*ctx->gl);  // a traced context writes its trace now
     if (t_current == ctx) {
         t_current = nullptr;
@@ -122,6 +123,9 @@ GLAPI void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
 
 GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
                                              GLsizei height) {
+    // The context that stops being current, and this one if it is bound to another buffer, draw
+    // what they have binned into the buffer it was binned for.
+    if (t_current) fixpipe::api::flush_rendering(*t_current->gl);
     if (!ctx && !buffer) {  // release the current context
         t_current = nullptr;
         set_current_context(nullptr);
@@ -131,6 +135,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GL
         width > limits::kMaxFramebufferDim || height > limits::kMaxFramebufferDim || !is_live(ctx))
         return GL_FALSE;
     Context& gl = *ctx->gl;
+    fixpipe::api::flush_rendering(gl);
     ColorBuffer& cb = gl.framebuffer.color;
     cb.pixels = static_cast<std::uint8_t*>(buffer);
     if (cb.width != width || cb.height != height || gl.framebuffer.depth.width != width ||
@@ -156,6 +161,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) { return t_current;
 
 GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
     if (!t_current) return;
+    fixpipe::api::flush_rendering(*t_current->gl);  // binned primitives use the old addressing
     ColorBuffer& cb = t_current->gl->framebuffer.color;
     switch (pname) {
         case OSMESA_ROW_LENGTH:
@@ -192,6 +198,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, G
         if (buffer) *buffer = nullptr;
         return GL_FALSE;
     }
+    fixpipe::api::flush_rendering(*c->gl);
     DepthBuffer& d = c->gl->framebuffer.depth;
     if (width) *width = d.width;
     if (height) *height = d.height;
@@ -209,6 +216,7 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width, G
         if (buffer) *buffer = nullptr;
         return GL_FALSE;
     }
+    fixpipe::api::flush_rendering(*c->gl);
     const ColorBuffer& cb = c->gl->framebuffer.color;
     if (width) *width = cb.width;
     if (height) *height = cb.height;

@@ -20,6 +20,7 @@ struct BlendConfig {
     BlendFactor src_alpha = BlendFactor::One, dst_alpha = BlendFactor::Zero;
     BlendEquation eq_rgb = BlendEquation::Add, eq_alpha = BlendEquation::Add;
     std::uint8_t constant[4] = {0, 0, 0, 0};  // GL_BLEND_COLOR quantized to 8 bits
+    bool operator==(const BlendConfig&) const = default;
 };
 
 // The 8-bit normalized product llvmpipe uses (exact for 0 and 255 operands).

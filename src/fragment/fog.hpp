@@ -13,6 +13,7 @@ struct FogParams {
     float scale = 0.0f, bias = 0.0f;  // LINEAR: f = c*scale + bias with scale = -1/(end-start), bias = end/(end-start)
     float exp_scale = 0.0f;           // EXP: density/ln 2;  EXP2: density*sqrt(1/ln 2)
     float color[3] = {0, 0, 0};
+    bool operator==(const FogParams&) const = default;
 };
 
 FogParams make_fog_params(const FogState& fog);

@@ -20,6 +20,7 @@ struct StencilFaceConfig {
     std::uint8_t ref = 0;  // clamped to [0, 255]
     std::uint8_t value_mask = 0xFF, write_mask = 0xFF;
     StencilOp fail = StencilOp::Keep, zfail = StencilOp::Keep, zpass = StencilOp::Keep;
+    bool operator==(const StencilFaceConfig&) const = default;
 };
 
 struct FragmentOpsConfig {
@@ -47,6 +48,7 @@ struct FragmentOpsConfig {
     bool polygon_stipple = false;
     const std::array<std::uint32_t, 32>* stipple_pattern = nullptr;  // rows bottom-up, bit i = x % 32 == i
     int framebuffer_height = 0;
+    bool operator==(const FragmentOpsConfig&) const = default;
 };
 
 }  // namespace fixpipe

@@ -23,6 +23,7 @@ struct FragmentState {
     FragmentOpsConfig ops;
     // Texturing (3.8): the batch's enabled units, samplers and environments; null when none.
     const TextureStage* texture = nullptr;
+    bool operator==(const FragmentState&) const = default;
 };
 
 // Colours of the fragments of one span as they move through the stages: float RGBA until the

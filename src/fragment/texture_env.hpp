@@ -17,6 +17,7 @@ struct CombineSetup {
     std::array<CombineOperand, 3> operand_rgb{}, operand_alpha{};
     float rgb_scale = 1.0f, alpha_scale = 1.0f;
     std::array<float, 4> color{0, 0, 0, 0};  // GL_TEXTURE_ENV_COLOR
+    bool operator==(const CombineSetup&) const = default;
 };
 
 // The combine setup a unit's environment amounts to for a texture of the given base format.
@@ -33,6 +34,7 @@ struct TextureUnitStage {
     int unit = 0;  // which texture unit (texcoord slots kVaryingTexcoord + 4 * unit)
     SamplerState sampler;
     CombineSetup env;
+    bool operator==(const TextureUnitStage&) const = default;
 };
 struct TextureStage {
     int count = 0;

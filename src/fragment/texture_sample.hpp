@@ -17,6 +17,7 @@ namespace fixpipe {
 struct SamplerLevel {
     const std::uint8_t* texels = nullptr;  // RGBA8, rebased (see TextureImage)
     int width = 0, height = 0;
+    bool operator==(const SamplerLevel&) const = default;
 };
 
 // A texture as one batch samples it (pointers into the texture object, valid during the draw).
@@ -31,6 +32,7 @@ struct SamplerState {
     float lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
     bool bias_nonzero = false, apply_min_lod = false, apply_max_lod = false;
     std::array<float, 4> border{0, 0, 0, 0};  // rebased to the base format, clamped to [0, 1]
+    bool operator==(const SamplerState&) const = default;
 };
 
 // Builds the sampler of a complete texture with levels [first, last]; unit_lod_bias is the texture

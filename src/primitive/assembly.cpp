@@ -5,8 +5,6 @@
 #include "raster/line_stipple.hpp"
 #include "raster/polygon_offset.hpp"
 #include "raster/smooth_line.hpp"
-#include "raster/thread_pool.hpp"
-#include "raster/tile_queue.hpp"
 #include "trace/trace_recorder.hpp"
 
 namespace fixpipe {
@@ -38,6 +36,14 @@ public:
         tri_.cull = s.cull;
         tri_.front_face_ccw = s.front_face_ccw;
         unfilled_ = s.front_mode != PolygonMode::Fill || s.back_mode != PolygonMode::Fill;
+        if constexpr (!kTraced) {
+            if (s.scene) {
+                scene_ = s.scene;
+                state_ = scene_->bind(s.fragment, s.varyings, s.clip_rect, s.framebuffer_width, s.framebuffer_height);
+                varyings_ = &state_->varyings;  // binned primitives outlive the batch's state
+                tri_.varyings = varyings_;
+            }
+        }
     }
 
     bool unfilled() const { return unfilled_; }
@@ -78,30 +84,33 @@ private:
     }
 
     void triangle_stages(int i0, int i1, int i2, unsigned edges) {
-        PipelineVertex a = v_[i0], b = v_[i1], c = v_[i2];
-        a.edge_flag = a.edge_flag && (edges & kEdge01);
-        b.edge_flag = b.edge_flag && (edges & kEdge12);
-        c.edge_flag = c.edge_flag && (edges & kEdge20);
-        const std::uint8_t any = a.clip_mask | b.clip_mask | c.clip_mask;
+        const PipelineVertex &va = v_[i0], &vb = v_[i1], &vc = v_[i2];
+        const std::uint8_t any = va.clip_mask | vb.clip_mask | vc.clip_mask;
         if (any & kClipInvalid) return reject("a vertex has a non-finite clip coordinate or w = 0");
-        if (a.clip_mask & b.clip_mask & c.clip_mask) return reject("all vertices outside one clip plane");
+        if (va.clip_mask & vb.clip_mask & vc.clip_mask) return reject("all vertices outside one clip plane");
         const PipelineVertex* flat = s_.flat_shading ? &v_[i2] : nullptr;
         // User clip planes (issue 6): bits kUserClipShift + i, clipped after the frustum planes.
         std::uint32_t user_any = 0;
         if (s_.frag_ops.clip.count) {
-            const std::uint32_t ua = user_clip_mask(a, s_.frag_ops.clip), ub = user_clip_mask(b, s_.frag_ops.clip),
-                                uc = user_clip_mask(c, s_.frag_ops.clip);
+            const std::uint32_t ua = user_clip_mask(va, s_.frag_ops.clip), ub = user_clip_mask(vb, s_.frag_ops.clip),
+                                uc = user_clip_mask(vc, s_.frag_ops.clip);
             if (ua & ub & uc) return reject("all vertices outside one user clip plane");
             user_any = ua | ub | uc;
         }
+        if (!any && !user_any && !unfilled_) {
+            // Edge flags do not matter: the batch's own vertices, which the scene keeps.
+            stable_vertices_ = true;
+            window_triangle(va, vb, vc, flat, true, true);
+            stable_vertices_ = false;
+            return;
+        }
+        // Edge flags of this triangle's boundary edges (unfilled modes, clipping).
+        PipelineVertex a = va, b = vb, c = vc;
+        a.edge_flag = a.edge_flag && (edges & kEdge01);
+        b.edge_flag = b.edge_flag && (edges & kEdge12);
+        c.edge_flag = c.edge_flag && (edges & kEdge20);
         if (!any && !user_any) {
-            if (!unfilled_) {  // edge flags do not matter: the batch's own vertices, which outlive a flush
-                stable_vertices_ = true;
-                window_triangle(v_[i0], v_[i1], v_[i2], flat, true, true);
-                stable_vertices_ = false;
-            } else {
-                window_triangle(a, b, c, flat, true, true);
-            }
+            window_triangle(a, b, c, flat, true, true);
             return;
         }
         ClippedPolygon poly;
@@ -120,7 +129,7 @@ private:
         if (any & kClipInvalid) return reject("a vertex has a non-finite clip coordinate or w = 0");
         if (a.clip_mask & b.clip_mask) return reject("both vertices outside one clip plane");
         raster::LineOptions opt;
-        opt.varyings = &s_.varyings;
+        opt.varyings = varyings_;
         opt.flat = s_.flat_shading ? &b : nullptr;  // lines: the second vertex
         opt.constant_slots = s_.constant_slots;
         opt.width = s_.line_width;
@@ -147,7 +156,7 @@ private:
         if (s_.frag_ops.clip.count && user_clip_mask(v, s_.frag_ops.clip))
             return reject("outside a user clip plane");
         raster::PointOptions opt;
-        opt.varyings = &s_.varyings;
+        opt.varyings = varyings_;
         opt.size = s_.point_size;
         opt.smooth = s_.frag_ops.point_smooth;  // issue 6
         // Point parameters (issue 6): the size derived from the eye distance, clamped to [min, max].
@@ -195,7 +204,7 @@ private:
         }
         if (mode == PolygonMode::Line) {
             raster::LineOptions lo;
-            lo.varyings = &s_.varyings;
+            lo.varyings = varyings_;
             lo.flat = flat;
             lo.constant_slots = s_.constant_slots;
             lo.width = s_.line_width;
@@ -207,7 +216,7 @@ private:
             if (draw_bc) draw_line(off_v[1], off_v[2], lo);
         } else {
             raster::PointOptions po;
-            po.varyings = &s_.varyings;
+            po.varyings = varyings_;
             po.size = s_.point_size;
             po.smooth = s_.frag_ops.point_smooth;  // issue 6
             po.flat = flat != nullptr;
@@ -220,8 +229,8 @@ private:
 
     void draw_point(const PipelineVertex& v, const raster::PointOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->point(v);  // GL_SELECT / GL_FEEDBACK
-        flush_queue();
         if constexpr (kTraced) sink_.recorder->window_line_or_point();
+        if (scene_) return scene_->point(v, opt, state_);
         raster::rasterize_point(v, s_.clip_rect, opt, sink_);
     }
 
@@ -236,8 +245,8 @@ private:
     }
     void one_line(const PipelineVertex& a, const PipelineVertex& b, const raster::LineOptions& opt) {
         if (s_.select_feedback) return s_.select_feedback->line(a, b, false);  // GL_SELECT / GL_FEEDBACK
-        flush_queue();
         if constexpr (kTraced) sink_.recorder->window_line_or_point();
+        if (scene_) return scene_->line(a, b, opt, s_.frag_ops.line_smooth, state_);
         if (s_.frag_ops.line_smooth) raster::rasterize_smooth_line(a, b, s_.clip_rect, opt, sink_);  // GL_LINE_SMOOTH
         else raster::rasterize_line(a, b, s_.clip_rect, opt, sink_);
     }
@@ -266,23 +275,15 @@ private:
         emit_triangle(a, b, c, opt, &fs, false);
     }
 
-    // To the rasterizer: at once, or through the batch's tile queue (raster/tile_queue.hpp) when
-    // it has one. `fs_stable`: fs outlives the batch (else the queue keeps a copy).
+    // To the scene (raster/scene.hpp), or at once for a traced batch. `batch_state`: fs is the
+    // batch's own fragment state (else a triangle's variant of it).
     void emit_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c,
-                       const raster::TriangleOptions& opt, const FragmentState* fs, bool fs_stable) {
-        if constexpr (!kTraced) {
-            if (queue_) {
-                queue_->push(a, b, c, stable_vertices_, opt, fs_stable ? fs : queue_->keep(*fs));
-                return;
-            }
+                       const raster::TriangleOptions& opt, const FragmentState* fs, bool batch_state) {
+        if (scene_) {
+            scene_->triangle(a, b, c, stable_vertices_, opt, batch_state ? state_ : scene_->bind_variant(state_, *fs));
+            return;
         }
         raster::rasterize_triangle(a, b, c, s_.clip_rect, opt, sink_for(sink_, fs));
-    }
-
-    // Lines and points are drawn at once: what the queue holds is drawn first, to keep the order.
-    void flush_queue() {
-        if constexpr (!kTraced)
-            if (queue_ && !queue_->empty()) queue_->flush();
     }
 
     PipelineVertex flat_copy(const PipelineVertex& v, const PipelineVertex* flat) const {
@@ -297,15 +298,16 @@ private:
     const PrimitiveState& s_;
     std::vector<PipelineVertex>& v_;
     Sink sink_;
-    raster::TriangleQueue* queue_ = nullptr;  // filled triangles go here when set (several threads)
-    bool stable_vertices_ = false;            // the triangle being drawn uses the batch's own vertices
+    raster::Scene* scene_ = nullptr;                // primitives are binned here when set
+    const raster::SceneState* state_ = nullptr;     // the batch's snapshot in the scene
+    const VaryingSet* varyings_ = &s_.varyings;     // the slots to interpolate (the snapshot's when binned)
+    bool stable_vertices_ = false;                  // the triangle being drawn uses the batch's own vertices
     raster::TriangleOptions tri_;
     bool unfilled_ = false;
     int stipple_counter_ = 0;  // line stipple position along a strip (issue 6)
 
 public:
     void reset_stipple() { stipple_counter_ = 0; }
-    void set_queue(raster::TriangleQueue* q) { queue_ = q; }
 };
 
 template <class Sink>
@@ -318,14 +320,6 @@ void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineV
         if (s.frag_ops.clip.count && user_clip_mask(pv, s.frag_ops.clip)) any_clipped = true;  // user planes (issue 6)
     }
     PrimitiveRasterizer<Sink> r(s, v, sink);
-    // With several rasterizer threads, filled triangles are queued and drawn by tiles at the end of
-    // the batch (or before a line or point, to keep the order).
-    static thread_local raster::TriangleQueue queue;
-    const bool tiled = !Sink::kTraced && !s.select_feedback && raster::rasterizer_threads() > 1;
-    if (tiled) {
-        queue.begin(s.clip_rect);
-        r.set_queue(&queue);
-    }
     // Quads: which diagonal (rules section 2).
     const bool direct_quads = !s.indexed && !s.flat_shading && !any_clipped && !r.unfilled();
 
@@ -393,7 +387,6 @@ void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineV
             }
             break;
     }
-    if (tiled) queue.flush();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "primitive/select_feedback.hpp"
 #include "primitive/viewport.hpp"
 #include "raster/raster_common.hpp"
+#include "raster/scene.hpp"
 #include "raster/triangle.hpp"
 #include "state/gl_types.hpp"
 #include "vertex/pipeline_vertex.hpp"
@@ -42,6 +43,10 @@ struct PrimitiveState {
     // Tracing (src/trace): the recorder of a traced batch, else null; and the framebuffer it reads.
     trace::TraceRecorder* trace = nullptr;
     const Framebuffer* framebuffer = nullptr;
+    // The deferred frame the batch's primitives are binned into (raster/scene.hpp); null: they
+    // are rasterized at once (traced batches). The framebuffer's size sizes its tiles.
+    raster::Scene* scene = nullptr;
+    int framebuffer_width = 0, framebuffer_height = 0;
 };
 
 // Send vertices [0, count) of `vertices` (already through the vertex stage, window coordinates

@@ -6,7 +6,10 @@
 namespace fixpipe::raster {
 
 // Half-open pixel rectangle [x0, x1) x [y0, y1) in top-down rows: scissor ∩ framebuffer.
-struct PixelRect { int x0 = 0, y0 = 0, x1 = 0, y1 = 0; };
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool operator==(const PixelRect&) const = default;
+};
 
 // Clipping keeps real window positions within a few viewport sizes of the window, but a vertex
 // with a denormal w (1/w overflows) or one interpolated from coordinates near FLT_MAX comes back

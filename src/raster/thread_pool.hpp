@@ -1,6 +1,6 @@
 // The rasterizer's worker threads (FIXPIPE_THREADS, default: the number of cores). Work is handed
 // out as indices (tiles); which thread takes which index never changes the picture, because every
-// pixel belongs to exactly one tile and a tile draws its primitives in order (raster/tile_queue.hpp).
+// pixel belongs to exactly one tile and a tile draws its primitives in order (raster/scene.hpp).
 #pragma once
 
 #include <functional>

@@ -25,6 +25,7 @@
 namespace fixpipe {
 
 namespace trace { class TraceRecorder; }
+namespace raster { class Scene; }
 
 class MatrixStack {
 public:
@@ -216,6 +217,9 @@ struct Context {
 
     // The pipeline tracer (src/trace, docs/tracing.md), when this context is traced.
     std::shared_ptr<trace::TraceRecorder> trace;
+    // The deferred frame: primitives binned since the last flush (raster/scene.hpp, created by
+    // the first draw).
+    std::shared_ptr<raster::Scene> scene;
 };
 
 // The context current on this thread, or null.

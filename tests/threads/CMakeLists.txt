@@ -1,4 +1,4 @@
-# Rasterizer threads (raster/thread_pool.hpp, raster/tile_queue.hpp): output identical for any
+# Rasterizer threads (raster/thread_pool.hpp, raster/scene.hpp): output identical for any
 # thread count; several contexts drawing on several threads at once (also run under ThreadSanitizer
 # by `tools/dev test --tsan`, label "threads").
 # (fixpipe-scenes is defined in tools/compare, added after tests/: the generator expressions

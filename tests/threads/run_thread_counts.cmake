@@ -1,4 +1,4 @@
-# The picture must not depend on the number of rasterizer threads (raster/tile_queue.hpp): every
+# The picture must not depend on the number of rasterizer threads (raster/scene.hpp): every
 # scene of the cross-check suite, and heightplot's Figure 2.1 at 1920x1080, rendered with
 # FIXPIPE_THREADS = 1, 2, 3 and 8, must give byte-identical PNG files.
 # -D: SCENES (fixpipe-scenes), HEIGHTPLOT, WORK

@@ -79,10 +79,12 @@ TEST_CASE("depth: glDepthMask(GL_FALSE) keeps the buffer; glDepthRange maps wind
     CHECK((z[0] & 0xFFFFFF) == static_cast<std::uint32_t>(std::lrint(0.75 * 16777215.0)));
     glDepthMask(GL_FALSE);
     glRectf(-1, -1, 1, 1);
+    glFinish();  // rendering is deferred until pixels are observable
     CHECK((z[5] & 0xFFFFFF) == static_cast<std::uint32_t>(std::lrint(0.75 * 16777215.0)));
     glDepthMask(GL_TRUE);
     glDepthRange(0.25, 0.75);
     glRectf(-1, -1, 1, 1);  // z_ndc = 0 -> window 0.5
+    glFinish();
     CHECK((z[5] & 0xFFFFFF) == 8388608u);
     float d = 0;
     glReadPixels(1, 1, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &d);

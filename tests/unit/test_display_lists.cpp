@@ -45,11 +45,13 @@ TEST_CASE("display lists: a compiled list replays to the same image; GL_COMPILE 
     CHECK(v == GL_COMPILE);
     scene();
     glEndList();
+    glFinish();
     for (std::uint8_t b : listed.pixels) REQUIRE(b == 0);  // nothing drawn while compiling
     GLint depth = 0;
     glGetIntegerv(GL_MODELVIEW_STACK_DEPTH, &depth);
     CHECK(depth == 1);
     glCallList(list);
+    glFinish();
     CHECK(listed.pixels == direct.pixels);
     CHECK(glGetError() == GL_NO_ERROR);
 }
@@ -143,6 +145,7 @@ TEST_CASE("display lists: texture images, parameters and fragment state are comp
     texels[0] = texels[1] = texels[2] = texels[3] = 7;  // the list holds its own copy
     glPixelStorei(GL_UNPACK_ALIGNMENT, 8);             // and the unpack state it was compiled under
     glCallList(list);
+    glFinish();
     CHECK(listed.pixels == direct.pixels);
     CHECK(glGetError() == GL_NO_ERROR);
 }
@@ -164,6 +167,7 @@ TEST_CASE("display lists: glMap2 is compiled with a copy of its control points")
     glEndList();
     patch[0][0][0] = 5.0f;  // changing the array afterwards must not change the list
     glCallList(1);
+    glFinish();
     CHECK(listed.pixels == direct.pixels);
     int lit = 0;
     for (std::size_t i = 3; i < listed.pixels.size(); i += 4) lit += listed.pixels[i] != 0;

@@ -119,6 +119,7 @@ TEST_CASE("polygon offset: depth values written through the API") {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(0.0f, 3.0f);
     glRectf(0, 0, 8, 8);  // window z 0.5
+    glFinish();  // rendering is deferred until pixels are observable
     const DepthBuffer& db = current_context()->framebuffer.depth;
     const float z = 0.5f + static_cast<float>(3.0 * 2.0 / 16777215.0);
     CHECK(db.get(3, 3) == static_cast<std::uint32_t>(std::nearbyint(z * 16777215.0f)));
@@ -126,10 +127,12 @@ TEST_CASE("polygon offset: depth values written through the API") {
     // Offset pushes past the far plane: clamped to 1.
     glPolygonOffset(0.0f, 1e8f);
     glRectf(0, 0, 8, 8);
+    glFinish();
     CHECK(db.get(1, 1) == 0xFFFFFFu);
     // Disabled for fill: no offset.
     glDisable(GL_POLYGON_OFFSET_FILL);
     glRectf(0, 0, 8, 8);
+    glFinish();
     CHECK(db.get(1, 1) == 8388608u);
     GLfloat units = 0;
     glGetFloatv(GL_POLYGON_OFFSET_UNITS, &units);

@@ -48,6 +48,7 @@ TEST_CASE("immediate mode: a triangle strip longer than a batch equals the same 
         vertex(pts[i + 2]);
     }
     glEnd();
+    glFinish();
     CHECK(a.pixels == b.pixels);
     int lit = 0;
     for (std::size_t i = 0; i < a.pixels.size(); i += 4) lit += a.pixels[i + 3] != 0;
@@ -83,6 +84,7 @@ TEST_CASE("immediate mode: polygons, fans, line loops and quads across batch bou
             }
             glEnd();
         }
+        glFinish();
         CHECK(a.pixels == b.pixels);
     }
 }

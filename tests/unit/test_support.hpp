@@ -1,6 +1,7 @@
 // Shared helpers for the unit tests: an OSMesa context bound to a buffer the test owns.
 #pragma once
 
+#include <GL/gl.h>
 #include <GL/osmesa.h>
 
 #include <cstdint>
@@ -22,8 +23,12 @@ struct OffscreenContext {
     OffscreenContext(const OffscreenContext&) = delete;
     OffscreenContext& operator=(const OffscreenContext&) = delete;
 
-    // Pixel at GL window coordinates (x, y), origin bottom-left.
-    const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<std::size_t>(y) * width + x) * 4]; }
+    // Pixel at GL window coordinates (x, y), origin bottom-left. Rendering is deferred until GL
+    // makes pixels observable, as on Mesa: glFinish first, as a program reading its buffer must.
+    const std::uint8_t* at(int x, int y) const {
+        glFinish();
+        return &pixels[(static_cast<std::size_t>(y) * width + x) * 4];
+    }
     // Pixel at top-down row `row` (the rasterizer's convention).
     const std::uint8_t* at_row(int x, int row) const { return at(x, height - 1 - row); }
 };
