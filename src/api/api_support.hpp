@@ -81,6 +81,11 @@ void flush_immediate(Context& ctx, bool final_flush);
 // reads or writes the framebuffer outside the draw path, before texture images change, and where
 // GL makes the pixels observable (glFinish, glFlush, OSMesa buffer access).
 void flush_rendering(Context& ctx);
+// glDrawArrays / glDrawElements over whole arrays (api/gl_arrays.cpp): `vertices` are the draw's
+// distinct array elements, each through the vertex stage once; `elements` index them in draw
+// order (null: `vertices` in order).
+void draw_vertex_arrays(Context& ctx, PrimitiveMode mode, const VertexBatch& vertices, const std::uint32_t* elements,
+                        int count);
 
 // The tracer (api/gl_trace.cpp): start the FIXPIPE_TRACE trace of a context being made current,
 // write and drop a context's trace, and tell it of framebuffer writes outside the fragment

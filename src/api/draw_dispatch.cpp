@@ -206,7 +206,8 @@ raster::Scene& scene_of(Context& ctx) {
     return *ctx.scene;
 }
 
-void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
+void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch, const std::uint32_t* elements = nullptr,
+                  int element_count = 0) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     static thread_local LightingSetup lighting;
     raster::Scene& scene = scene_of(ctx);
@@ -217,6 +218,8 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch) {
     PrimitiveState ps = primitive_state(ctx);
     ps.indexed = ctx.immediate.indexed;
     ps.constant_slots = constant_slots(ctx);
+    ps.elements = elements;
+    ps.element_count = element_count;
     ps.framebuffer_width = ctx.framebuffer.width();
     ps.framebuffer_height = ctx.framebuffer.height();
     if (ctx.select_feedback.mode != RenderMode::Render) {
@@ -255,6 +258,11 @@ PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv) {
     std::vector<PipelineVertex> out;
     run_vertex_stage(vertex_stage_state(ctx, lighting), VertexBatch{sv}, out);
     return out[0];
+}
+
+void draw_vertex_arrays(Context& ctx, PrimitiveMode mode, const VertexBatch& vertices, const std::uint32_t* elements,
+                        int count) {
+    run_pipeline(ctx, mode, vertices, elements, count);
 }
 
 void flush_rendering(Context& ctx) {

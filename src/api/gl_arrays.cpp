@@ -2,6 +2,7 @@
 // glDrawElements and friends. A drawn array element is exactly the sequence of immediate-mode
 // calls the specification says it stands for (current attributes, then the vertex), so arrays
 // and glBegin/glEnd share one path into the pipeline.
+#include <algorithm>
 #include <cstring>
 
 #include "api/api_support.hpp"
@@ -92,8 +93,9 @@ bool fetch(Context& ctx, const ArrayPointer& a, long long i, bool normalized, fl
     return true;
 }
 
-// GL 1.5 section 2.8: the commands ArrayElement(i) stands for, vertex last.
-void array_element(Context& ctx, long long i) {
+// GL 1.5 section 2.8: the commands ArrayElement(i) stands for, vertex last (`with_vertex`
+// false: only the current attributes they set).
+void array_element(Context& ctx, long long i, bool with_vertex = true) {
     const ClientArrays& ar = ctx.arrays;
     static constexpr float kDefault4[4] = {0, 0, 0, 1};
     static constexpr float kColorDefault[4] = {0, 0, 0, 1};
@@ -106,8 +108,107 @@ void array_element(Context& ctx, long long i) {
     if (ar.fog_coord.enabled && fetch(ctx, ar.fog_coord, i, false, v, kDefault4)) glFogCoordf(v[0]);
     if (ar.color.enabled && fetch(ctx, ar.color, i, true, v, kColorDefault)) glColor4fv(v);
     if (ar.secondary_color.enabled && fetch(ctx, ar.secondary_color, i, true, v, kColorDefault)) glSecondaryColor3fv(v);
-    if (ar.vertex.enabled && fetch(ctx, ar.vertex, i, false, v, kDefault4)) glVertex4fv(v);
+    if (with_vertex && ar.vertex.enabled && fetch(ctx, ar.vertex, i, false, v, kDefault4)) glVertex4fv(v);
 }
+
+// ---- Whole-draw vertex arrays --------------------------------------------------------------
+// glDrawArrays and glDrawElements go down the pipeline as whole draws: each distinct array
+// element of a chunk of the draw is fetched and goes through the vertex stage once, and the
+// primitives index the processed vertices, instead of one glArrayElement (and one vertex-stage
+// run) per index. The vertices and the picture are exactly those of the glArrayElement sequence:
+// the path is taken only where that sequence is plain (every element fetchable, no edge-flag
+// array, not compiling a list, rendering, not traced); otherwise the sequence itself runs.
+
+// Chunks of independent primitives: a multiple of 1, 2, 3 and 4 vertices. Draws of arrays in
+// order are cut where immediate-mode batches are cut (the quad diagonal depends on the batch,
+// rules section 2); element draws in larger chunks, within which a shared vertex is computed once.
+constexpr int kArrayChunk = limits::kVertexBatchSize;
+constexpr int kElementChunk = 12 * limits::kVertexBatchSize;
+
+bool independent_primitives(PrimitiveMode m) {
+    return m == PrimitiveMode::Points || m == PrimitiveMode::Lines || m == PrimitiveMode::Triangles ||
+           m == PrimitiveMode::Quads;
+}
+
+bool whole_draw_possible(const Context& ctx) {
+    return !ctx.lists.building && ctx.select_feedback.mode == RenderMode::Render && !ctx.trace &&
+           !ctx.arrays.edge_flag.enabled;
+}
+
+// Every enabled array has elements lo and hi (and so everything between).
+bool arrays_cover(Context& ctx, long long lo, long long hi) {
+    const ClientArrays& ar = ctx.arrays;
+    const ArrayPointer* arrays[] = {&ar.vertex, &ar.normal, &ar.color, &ar.secondary_color, &ar.fog_coord, &ar.texcoord[0]};
+    for (const ArrayPointer* a : arrays)
+        if (a->enabled && (!element_address(ctx, *a, lo) || !element_address(ctx, *a, hi))) return false;
+    return true;
+}
+
+// The attributes current before the draw: what elements without an array of their own take.
+SubmittedVertex current_vertex(const Context& ctx) {
+    const CurrentAttributes& cur = ctx.current;
+    SubmittedVertex v{{0, 0, 0, 1}, cur.color, cur.normal, cur.texcoord, cur.edge_flag};
+    v.material = ctx.lighting.vertex_material;
+    v.fog_coord = ctx.fragment_ops.current_fog_coord;
+    v.secondary_color = cur.secondary_color;
+    return v;
+}
+
+// Vertex i as glArrayElement(i) submits it, on top of `base` (the current attributes).
+void array_vertex(Context& ctx, const SubmittedVertex& base, long long i, SubmittedVertex& v) {
+    static constexpr float kDefault4[4] = {0, 0, 0, 1};
+    const ClientArrays& ar = ctx.arrays;
+    float f[4];
+    v = base;
+    if (ar.texcoord[0].enabled && fetch(ctx, ar.texcoord[0], i, false, f, kDefault4)) v.texcoord[0] = {f[0], f[1], f[2], f[3]};
+    if (ar.normal.enabled && fetch(ctx, ar.normal, i, true, f, kDefault4)) v.normal = {f[0], f[1], f[2]};
+    if (ar.fog_coord.enabled && fetch(ctx, ar.fog_coord, i, false, f, kDefault4)) v.fog_coord = f[0];
+    if (ar.color.enabled && fetch(ctx, ar.color, i, true, f, kDefault4)) v.color = {f[0], f[1], f[2], f[3]};
+    if (ar.secondary_color.enabled && fetch(ctx, ar.secondary_color, i, true, f, kDefault4))
+        v.secondary_color = {f[0], f[1], f[2], 1.0f};
+    if (fetch(ctx, ar.vertex, i, false, f, kDefault4)) v.position = {f[0], f[1], f[2], f[3]};
+}
+
+// Begins a whole draw as glBegin would, with the varyings the enabled arrays make per-vertex,
+// and leaves the current attributes as the last element's commands leave them.
+void begin_whole_draw(Context& ctx, bool indexed, long long last) {
+    ctx.lighting.begin_primitive();
+    ImmediateState& im = ctx.immediate;
+    im.indexed = indexed;
+    im.continuing = false;
+    im.per_vertex_slots = (ctx.arrays.color.enabled ? 0xFu << kVaryingColor : 0u) |
+                          (ctx.arrays.secondary_color.enabled ? 0xFu << kVaryingSecondary : 0u) |
+                          (ctx.arrays.texcoord[0].enabled ? 0xFu << kVaryingTexcoord : 0u);
+    array_element(ctx, last, false);
+}
+
+void end_whole_draw(Context& ctx) {
+    ctx.immediate.per_vertex_slots = 0;
+    ctx.immediate.indexed = false;
+    ctx.lighting.begin_primitive();
+}
+
+bool draw_arrays_whole(Context& ctx, PrimitiveMode mode, long long first, long long count) {
+    if (!whole_draw_possible(ctx) || count <= 0 || (!independent_primitives(mode) && count > kArrayChunk) ||
+        first + count - 1 > 0xFFFFFFFFLL || !arrays_cover(ctx, first, first + count - 1))
+        return false;
+    const SubmittedVertex base = current_vertex(ctx);
+    begin_whole_draw(ctx, false, first + count - 1);
+    static thread_local VertexBatch vertices;
+    for (long long start = first; start < first + count; start += kArrayChunk) {
+        const long long n = std::min<long long>(kArrayChunk, first + count - start);
+        vertices.resize(static_cast<std::size_t>(n));
+        for (long long k = 0; k < n; ++k) array_vertex(ctx, base, start + k, vertices[static_cast<std::size_t>(k)]);
+        fixpipe::api::draw_vertex_arrays(ctx, mode, vertices, nullptr, 0);
+    }
+    end_whole_draw(ctx);
+    return true;
+}
+
+}  // namespace
+
+namespace {
+
 
 bool decode_mode(GLenum mode) { return mode <= GL_POLYGON; }
 
@@ -130,8 +231,56 @@ bool read_index(Context& ctx, GLenum type, const void* indices, long long i, lon
     return true;
 }
 
+// glDrawElements as a whole draw: false when the glArrayElement sequence must run instead.
+bool draw_elements_whole(Context& ctx, PrimitiveMode mode, GLsizei count, GLenum type, const void* indices) {
+    if (!whole_draw_possible(ctx) || count <= 0) return false;
+    static thread_local std::vector<std::uint32_t> index, local;
+    index.resize(static_cast<std::size_t>(count));
+    long long lo = 0xFFFFFFFFLL, hi = 0;
+    for (GLsizei k = 0; k < count; ++k) {
+        long long i;
+        if (!read_index(ctx, type, indices, k, i)) return false;  // the sequence stops there
+        index[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(i);
+        lo = std::min(lo, i);
+        hi = std::max(hi, i);
+    }
+    if (!arrays_cover(ctx, lo, hi)) return false;
+    const SubmittedVertex base = current_vertex(ctx);
+    begin_whole_draw(ctx, true, index.back());
+    // Each chunk's distinct elements once, through a table from element to its vertex (open
+    // addressing, sized to twice the chunk).
+    static thread_local VertexBatch vertices;
+    static thread_local std::vector<std::uint32_t> slot_element, slot_vertex;
+    const int chunk = independent_primitives(mode) ? kElementChunk : count;
+    std::size_t table = 64;
+    while (table < 2 * static_cast<std::size_t>(std::min(chunk, count))) table *= 2;
+    for (int start = 0; start < count; start += chunk) {
+        const int n = std::min(chunk, count - start);
+        slot_element.assign(table, 0);
+        slot_vertex.assign(table, 0xFFFFFFFFu);
+        vertices.clear();
+        local.resize(static_cast<std::size_t>(n));
+        for (int k = 0; k < n; ++k) {
+            const std::uint32_t e = index[static_cast<std::size_t>(start + k)];
+            std::size_t h = (e * 2654435761u) & (table - 1);
+            while (slot_vertex[h] != 0xFFFFFFFFu && slot_element[h] != e) h = (h + 1) & (table - 1);
+            if (slot_vertex[h] == 0xFFFFFFFFu) {
+                slot_element[h] = e;
+                slot_vertex[h] = static_cast<std::uint32_t>(vertices.size());
+                vertices.emplace_back();
+                array_vertex(ctx, base, e, vertices.back());
+            }
+            local[static_cast<std::size_t>(k)] = slot_vertex[h];
+        }
+        fixpipe::api::draw_vertex_arrays(ctx, mode, vertices, local.data(), n);
+    }
+    end_whole_draw(ctx);
+    return true;
+}
+
 void draw_elements(Context& ctx, GLenum mode, GLsizei count, GLenum type, const void* indices) {
     if (!ctx.arrays.vertex.enabled) return;  // nothing to draw without positions
+    if (draw_elements_whole(ctx, static_cast<PrimitiveMode>(mode), count, type, indices)) return;
     glBegin(mode);
     ctx.immediate.indexed = true;
     for (GLsizei k = 0; k < count; ++k) {
@@ -261,6 +410,8 @@ GLAPI void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count) {
     // A negative first is no error in GL 1.5 (nor in Mesa); its negative elements are skipped, as
     // glArrayElement skips a negative index.
     if (!ctx->arrays.vertex.enabled) return;
+    const long long begin = first < 0 ? 0 : first, end = static_cast<long long>(first) + count;
+    if (draw_arrays_whole(*ctx, static_cast<PrimitiveMode>(mode), begin, end - begin)) return;
     glBegin(mode);
     for (long long i = first < 0 ? 0 : first; i < static_cast<long long>(first) + count; ++i) array_element(*ctx, i);
     glEnd();

@@ -56,7 +56,7 @@ public:
             triangle_stages(i0, i1, i2, edges);
             sink_.recorder->end_primitive(*framebuffer_of(s_));
         } else {
-            triangle_stages(i0, i1, i2, edges);
+            triangle_stages(vertex_of(i0), vertex_of(i1), vertex_of(i2), edges);
         }
     }
     void line(int i0, int i1) {
@@ -65,7 +65,7 @@ public:
             line_stages(i0, i1);
             sink_.recorder->end_primitive(*framebuffer_of(s_));
         } else {
-            line_stages(i0, i1);
+            line_stages(vertex_of(i0), vertex_of(i1));
         }
     }
     void point(int i) {
@@ -74,11 +74,14 @@ public:
             point_stages(i);
             sink_.recorder->end_primitive(*framebuffer_of(s_));
         } else {
-            point_stages(i);
+            point_stages(vertex_of(i));
         }
     }
 
 private:
+    // The processed vertex of the draw's i-th vertex (traced batches are never element-indexed).
+    int vertex_of(int i) const { return s_.elements ? static_cast<int>(s_.elements[i]) : i; }
+
     void reject(const char* why) {
         if constexpr (kTraced) sink_.recorder->rejected(why);
     }
@@ -312,7 +315,7 @@ public:
 
 template <class Sink>
 void assemble(const PrimitiveState& s, PrimitiveMode mode, std::vector<PipelineVertex>& v, Sink sink) {
-    const int n = static_cast<int>(v.size());
+    const int n = s.elements ? s.element_count : static_cast<int>(v.size());
     bool any_clipped = false;
     for (PipelineVertex& pv : v) {
         if (pv.clip_mask == 0) s.viewport.project(pv);

@@ -47,6 +47,10 @@ struct PrimitiveState {
     // are rasterized at once (traced batches). The framebuffer's size sizes its tiles.
     raster::Scene* scene = nullptr;
     int framebuffer_width = 0, framebuffer_height = 0;
+    // Whole-draw vertex arrays: the primitives' vertices are vertices[elements[i]] for i in
+    // [0, element_count) (each array element processed once); null: vertices[i] in order.
+    const std::uint32_t* elements = nullptr;
+    int element_count = 0;
 };
 
 // Send vertices [0, count) of `vertices` (already through the vertex stage, window coordinates
