@@ -201,16 +201,17 @@ void run_vertex_stage_for_batch(const VertexStageState& vs, const VertexBatch& b
             if (alias[k] != k) out[k] = out[alias[k]];
 }
 
-raster::Scene& scene_of(Context& ctx) {
-    if (!ctx.scene) ctx.scene = std::make_shared<raster::Scene>();
-    return *ctx.scene;
+raster::SceneQueue& scenes_of(Context& ctx) {
+    if (!ctx.scenes) ctx.scenes = std::make_shared<raster::SceneQueue>();
+    return *ctx.scenes;
 }
 
 void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch, const std::uint32_t* elements = nullptr,
                   int element_count = 0) {
     if (batch.empty() || ctx.framebuffer.width() == 0) return;
     static thread_local LightingSetup lighting;
-    raster::Scene& scene = scene_of(ctx);
+    raster::SceneQueue& scenes = scenes_of(ctx);
+    raster::Scene& scene = scenes.binning(ctx.framebuffer.width(), ctx.framebuffer.height());
     // The processed vertices stay in the scene for as long as binned triangles point into them.
     std::vector<PipelineVertex> processed = scene.take_vertex_array();
     const VertexStageState vs = vertex_stage_state(ctx, lighting);
@@ -230,7 +231,7 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch, co
     // pixels of everything drawn before it.
     trace::TraceRecorder* recorder = ctx.trace && ctx.trace->active() && !ps.select_feedback ? ctx.trace.get() : nullptr;
     if (recorder) {
-        scene.rasterize();
+        scenes.finish();
         recorder->begin_batch(ctx.framebuffer, batch, processed, vs, ps.viewport, mode, ctx.immediate.continuing, ctx.immediate.indexed);
         ps.trace = recorder;
         ps.framebuffer = &ctx.framebuffer;
@@ -241,7 +242,7 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch, co
     if (recorder) recorder->end_batch(ctx.framebuffer);
     if (ps.scene) {
         scene.keep_vertex_array(std::move(processed));
-        if (scene.full()) scene.rasterize();
+        if (scene.full()) scenes.submit();
     } else {
         scene.keep_spare(std::move(processed));
     }
@@ -266,7 +267,7 @@ void draw_vertex_arrays(Context& ctx, PrimitiveMode mode, const VertexBatch& ver
 }
 
 void flush_rendering(Context& ctx) {
-    if (ctx.scene) ctx.scene->rasterize();
+    if (ctx.scenes) ctx.scenes->finish();
 }
 
 void flush_immediate(Context& ctx, bool final_flush) {

@@ -249,6 +249,35 @@ void Scene::rasterize() {
     reset();
 }
 
+Scene& SceneQueue::binning(int framebuffer_width, int framebuffer_height) {
+    if (framebuffer_width != width_ || framebuffer_height != height_) {
+        finish();
+        width_ = framebuffer_width;
+        height_ = framebuffer_height;
+    }
+    return scenes_[current_];
+}
+
+void SceneQueue::join() {
+    job_.join();
+    if (in_flight_) in_flight_->reset();
+    in_flight_ = nullptr;
+}
+
+void SceneQueue::submit() {
+    join();
+    Scene& s = scenes_[current_];
+    if (s.empty()) return;
+    in_flight_ = &s;
+    job_.start(s.tile_count(), [&s](int tile) { s.draw_tile(tile); });
+    current_ ^= 1;
+}
+
+void SceneQueue::finish() {
+    join();
+    scenes_[current_].rasterize();
+}
+
 void Scene::reset() {
     for (std::vector<std::uint32_t>& b : bins_) b.clear();
     triangles_.clear();

@@ -22,6 +22,7 @@
 #include "fragment/fragment_ops.hpp"
 #include "fragment/texture_env.hpp"
 #include "raster/line_point.hpp"
+#include "raster/thread_pool.hpp"
 #include "raster/triangle.hpp"
 
 namespace fixpipe::raster {
@@ -75,9 +76,14 @@ public:
 
     // Draws every binned primitive, on all threads, and empties the scene.
     void rasterize();
+    // The same in pieces, for a scene drawn in the background (SceneQueue): draw every tile,
+    // then reset.
+    int tile_count() const { return tiles_x_ * tiles_y_; }
+    void draw_tile(int tile) const;
+    void reset();
 
 private:
-    static constexpr std::size_t kBudgetBytes = std::size_t{48} << 20;
+    static constexpr std::size_t kBudgetBytes = std::size_t{32} << 20;
     static constexpr std::size_t kMaxSpareArrays = 64;
     enum Kind : std::uint32_t { kTriangle = 0, kLine = 1u << 30, kPoint = 2u << 30 };
     static constexpr std::uint32_t kKindMask = 3u << 30;
@@ -101,8 +107,6 @@ private:
 
     const PipelineVertex* copy_vertex(const PipelineVertex& v);
     void bin(std::uint32_t command, int x0, int y0, int x1, int y1);  // inclusive pixel bounds
-    void draw_tile(int tile) const;
-    void reset();
 
     int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::vector<std::uint32_t>> bins_;
@@ -123,6 +127,29 @@ private:
     static constexpr std::size_t kChunkVertices = 4096;
     std::vector<std::unique_ptr<PipelineVertex[]>> chunks_;
     std::size_t chunk_used_ = 0, chunk_fill_ = kChunkVertices;
+};
+
+// The scenes of a context in flight: the one being binned, and a full one that the workers
+// rasterize meanwhile, so that the vertex stage and binning on the calling thread overlap with
+// rasterization. A scene starts only when the one before it is done, so every tile still draws
+// its primitives in submission order.
+class SceneQueue {
+public:
+    // The scene to bin into, for a framebuffer of this size (a new size draws what is binned).
+    Scene& binning(int framebuffer_width, int framebuffer_height);
+    // The binning scene is full: the workers take it, binning goes on in the other.
+    void submit();
+    // Everything binned is drawn when this returns.
+    void finish();
+
+private:
+    void join();
+
+    Scene scenes_[2];
+    int current_ = 0;
+    int width_ = 0, height_ = 0;
+    Scene* in_flight_ = nullptr;
+    BackgroundJob job_;
 };
 
 }  // namespace fixpipe::raster

@@ -38,26 +38,46 @@ public:
         for (std::thread& t : threads_) t.join();
     }
 
-    void run(int count, const std::function<void(int)>& task) {
-        std::unique_lock<std::mutex> submit(submit_, std::try_to_lock);
-        if (!submit.owns_lock() || threads_.empty()) {
-            for (int i = 0; i < count; ++i) task(i);
-            return;
-        }
+    // The pool is held by one job at a time (a flag, not a mutex: a background job may be joined
+    // after its context moved to another thread).
+    bool try_acquire() {
+        if (threads_.empty()) return false;
+        bool expected = false;
+        return held_.compare_exchange_strong(expected, true, std::memory_order_acquire);
+    }
+    void release() { held_.store(false, std::memory_order_release); }
+
+    // Hands the job to the workers (the pool is held).
+    void begin(int count, const std::function<void(int)>* task) {
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            task_ = &task;
+            task_ = task;
             count_ = count;
             next_.store(0, std::memory_order_relaxed);
             ++generation_;
         }
         wake_.notify_all();
+    }
+    // Takes the job's remaining indices, then waits for the workers inside it and releases the pool.
+    void join(const std::function<void(int)>& task, int count) {
         for (int i; (i = next_.fetch_add(1, std::memory_order_relaxed)) < count;) task(i);
         // Close the job to latecomers first, then wait for the workers inside it: only then may
         // the next job reset the counter.
-        std::unique_lock<std::mutex> lock(mutex_);
-        task_ = nullptr;
-        done_.wait(lock, [this] { return busy_ == 0; });
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            task_ = nullptr;
+            done_.wait(lock, [this] { return busy_ == 0; });
+        }
+        release();
+    }
+
+    void run(int count, const std::function<void(int)>& task) {
+        if (!try_acquire()) {
+            for (int i = 0; i < count; ++i) task(i);
+            return;
+        }
+        begin(count, &task);
+        join(task, count);
     }
 
 private:
@@ -79,7 +99,7 @@ private:
         }
     }
 
-    std::mutex submit_;  // one job at a time
+    std::atomic<bool> held_{false};  // one job at a time
     std::mutex mutex_;
     std::condition_variable wake_, done_;
     std::vector<std::thread> threads_;
@@ -96,6 +116,26 @@ Pool& pool() {
 }
 
 }  // namespace
+
+void BackgroundJob::start(int count, std::function<void(int)> task) {
+    join();
+    if (count <= 0) return;
+    if (rasterizer_threads() == 1 || !pool().try_acquire()) {
+        for (int i = 0; i < count; ++i) task(i);
+        return;
+    }
+    task_ = std::move(task);
+    running_ = true;
+    count_ = count;
+    pool().begin(count, &task_);
+}
+
+void BackgroundJob::join() {
+    if (!running_) return;
+    pool().join(task_, count_);
+    running_ = false;
+    task_ = nullptr;
+}
 
 int rasterizer_threads() {
     static const int n = threads_from_environment();

@@ -12,7 +12,28 @@ namespace fixpipe::raster {
 int rasterizer_threads();
 
 // Runs task(i) for every i in [0, count) on the pool and the calling thread, and returns when all
-// are done. When another thread's job holds the pool, the caller does all of its work itself.
+// are done. When another job holds the pool, the caller does all of its work itself.
 void parallel_for(int count, const std::function<void(int)>& task);
+
+// A job the calling thread starts and goes on from: the workers take its indices while the caller
+// does other work; join() takes what is left on the calling thread and waits for the rest. While
+// it runs it holds the pool (other jobs run on their callers). Without workers, or when the pool is
+// held, start() runs the whole job at once.
+class BackgroundJob {
+public:
+    BackgroundJob() = default;
+    ~BackgroundJob() { join(); }
+    BackgroundJob(const BackgroundJob&) = delete;
+    BackgroundJob& operator=(const BackgroundJob&) = delete;
+
+    void start(int count, std::function<void(int)> task);
+    void join();
+    bool running() const { return running_; }
+
+private:
+    std::function<void(int)> task_;
+    int count_ = 0;
+    bool running_ = false;
+};
 
 }  // namespace fixpipe::raster

@@ -25,7 +25,7 @@
 namespace fixpipe {
 
 namespace trace { class TraceRecorder; }
-namespace raster { class Scene; }
+namespace raster { class SceneQueue; }
 
 class MatrixStack {
 public:
@@ -217,9 +217,9 @@ struct Context {
 
     // The pipeline tracer (src/trace, docs/tracing.md), when this context is traced.
     std::shared_ptr<trace::TraceRecorder> trace;
-    // The deferred frame: primitives binned since the last flush (raster/scene.hpp, created by
-    // the first draw).
-    std::shared_ptr<raster::Scene> scene;
+    // The deferred frame: primitives binned since the last flush, in the scenes in flight
+    // (raster/scene.hpp, created by the first draw).
+    std::shared_ptr<raster::SceneQueue> scenes;
 };
 
 // The context current on this thread, or null.
