@@ -7,6 +7,7 @@
 
 #include <limits>
 
+#include "raster/scene.hpp"
 #include "state/context.hpp"
 
 namespace fixpipe::api {
@@ -81,6 +82,8 @@ void flush_immediate(Context& ctx, bool final_flush);
 // reads or writes the framebuffer outside the draw path, before texture images change, and where
 // GL makes the pixels observable (glFinish, glFlush, OSMesa buffer access).
 void flush_rendering(Context& ctx);
+// glClear into the deferred frame: drawn per tile, in order with the primitives.
+void defer_clear(Context& ctx, const raster::SceneClear& clear);
 // glDrawArrays / glDrawElements over whole arrays (api/gl_arrays.cpp): `vertices` are the draw's
 // distinct array elements, each through the vertex stage once; `elements` index them in draw
 // order (null: `vertices` in order).

@@ -221,8 +221,6 @@ void run_pipeline(Context& ctx, PrimitiveMode mode, const VertexBatch& batch, co
     ps.constant_slots = constant_slots(ctx);
     ps.elements = elements;
     ps.element_count = element_count;
-    ps.framebuffer_width = ctx.framebuffer.width();
-    ps.framebuffer_height = ctx.framebuffer.height();
     if (ctx.select_feedback.mode != RenderMode::Render) {
         ctx.select_feedback.framebuffer_height = ctx.framebuffer.height();
         ps.select_feedback = &ctx.select_feedback;
@@ -264,6 +262,13 @@ PipelineVertex raster_pos_vertex(Context& ctx, const SubmittedVertex& sv) {
 void draw_vertex_arrays(Context& ctx, PrimitiveMode mode, const VertexBatch& vertices, const std::uint32_t* elements,
                         int count) {
     run_pipeline(ctx, mode, vertices, elements, count);
+}
+
+void defer_clear(Context& ctx, const raster::SceneClear& clear) {
+    raster::SceneQueue& scenes = scenes_of(ctx);
+    raster::Scene& scene = scenes.binning(ctx.framebuffer.width(), ctx.framebuffer.height());
+    scene.clear(clear);
+    if (scene.full()) scenes.submit();
 }
 
 void flush_rendering(Context& ctx) {

@@ -195,8 +195,11 @@ bool draw_arrays_whole(Context& ctx, PrimitiveMode mode, long long first, long l
     const SubmittedVertex base = current_vertex(ctx);
     begin_whole_draw(ctx, false, first + count - 1);
     static thread_local VertexBatch vertices;
-    for (long long start = first; start < first + count; start += kArrayChunk) {
-        const long long n = std::min<long long>(kArrayChunk, first + count - start);
+    // Whole primitives per chunk, as a full immediate-mode batch is cut (carry_over).
+    const int per_primitive = mode == PrimitiveMode::Triangles ? 3 : mode == PrimitiveMode::Quads ? 4 : mode == PrimitiveMode::Lines ? 2 : 1;
+    const long long chunk = kArrayChunk - kArrayChunk % per_primitive;
+    for (long long start = first; start < first + count; start += chunk) {
+        const long long n = std::min<long long>(chunk, first + count - start);
         vertices.resize(static_cast<std::size_t>(n));
         for (long long k = 0; k < n; ++k) array_vertex(ctx, base, start + k, vertices[static_cast<std::size_t>(k)]);
         fixpipe::api::draw_vertex_arrays(ctx, mode, vertices, nullptr, 0);

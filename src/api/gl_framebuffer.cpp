@@ -70,9 +70,41 @@ GLAPI void GLAPIENTRY glClear(GLbitfield mask) {
     if (!ctx) return;
     const GLbitfield known = GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
     if (mask & ~known) return error(ctx, GL_INVALID_VALUE);
-    fixpipe::api::flush_rendering(*ctx);
     Framebuffer& fb = ctx->framebuffer;
     const ClearRegion r = clear_region(*ctx);
+    // Into the deferred frame, unless the accumulation buffer (cleared at once) or the tracer
+    // (which records the clear as it happens) takes part.
+    if (fb.color.pixels && !ctx->trace && !((mask & GL_ACCUM_BUFFER_BIT) && fb.accum.present)) {
+        raster::SceneClear c;
+        c.region = r;
+        bool complete = true;
+        if (mask & GL_COLOR_BUFFER_BIT) {
+            c.color = &fb.color;
+            c.color_value = ctx->color.clear_value;
+            c.color_mask = ctx->color.write_mask;
+            for (int k = 0; k < 4; ++k) complete = complete && (fb.color.offset[k] < 0 || c.color_mask[k]);
+        } else {
+            complete = false;
+        }
+        if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth.write_mask && fb.depth.format != DepthFormat::None) {
+            c.depth = &fb.depth;
+            c.depth_value = ctx->depth.clear_value;
+        } else if (fb.depth.format != DepthFormat::None) {
+            complete = false;
+        }
+        if ((mask & GL_STENCIL_BUFFER_BIT) && fb.depth.stencil_bits() > 0) {
+            c.stencil = &fb.depth;
+            c.stencil_value = static_cast<std::uint8_t>(ctx->fragment_ops.stencil.clear_value & 0xFF);
+            c.stencil_mask = static_cast<std::uint8_t>(ctx->fragment_ops.stencil.front.write_mask & 0xFFu);
+            complete = complete && c.stencil_mask == 0xFF;
+        } else if (fb.depth.stencil_bits() > 0) {
+            complete = false;
+        }
+        c.complete = complete;
+        fixpipe::api::defer_clear(*ctx, c);
+        return;
+    }
+    fixpipe::api::flush_rendering(*ctx);
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(fb.color, r, ctx->color.clear_value, ctx->color.write_mask);
     if ((mask & GL_DEPTH_BUFFER_BIT) && ctx->depth.write_mask) clear_depth(fb.depth, r, ctx->depth.clear_value);
     if ((mask & GL_ACCUM_BUFFER_BIT) && fb.accum.present)

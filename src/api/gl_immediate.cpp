@@ -39,11 +39,16 @@ void emit_vertex(float x, float y, float z, float w) {
     // Outside glBegin/glEnd a glVertex has no effect (GL 1.5 section 2.6.3 leaves it undefined).
     if (!im.inside_begin_end) return;
     const CurrentAttributes& cur = ctx->current;
-    im.batch.push_back(SubmittedVertex{{x, y, z, w}, cur.color, cur.normal, cur.texcoord, cur.edge_flag});
-    im.batch.back().material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
-    im.batch.back().fog_coord = ctx->fragment_ops.current_fog_coord;
-    im.batch.back().secondary_color = cur.secondary_color;
-    im.batch.back().element = im.next_element;
+    SubmittedVertex& v = im.batch.emplace_back();
+    v.position = {x, y, z, w};
+    v.color = cur.color;
+    v.normal = cur.normal;
+    v.texcoord = cur.texcoord;
+    v.edge_flag = cur.edge_flag;
+    v.material = ctx->lighting.vertex_material;  // per-vertex material (gl_lighting.cpp)
+    v.fog_coord = ctx->fragment_ops.current_fog_coord;
+    v.secondary_color = cur.secondary_color;
+    v.element = im.next_element;
     im.next_element = SubmittedVertex::kNoElement;
     if (im.batch.size() >= static_cast<std::size_t>(limits::kVertexBatchSize)) fixpipe::api::flush_immediate(*ctx, false);
 }

@@ -39,7 +39,7 @@ public:
         if constexpr (!kTraced) {
             if (s.scene) {
                 scene_ = s.scene;
-                state_ = scene_->bind(s.fragment, s.varyings, s.clip_rect, s.framebuffer_width, s.framebuffer_height);
+                state_ = scene_->bind(s.fragment, s.varyings, s.clip_rect);
                 varyings_ = &state_->varyings;  // binned primitives outlive the batch's state
                 tri_.varyings = varyings_;
             }

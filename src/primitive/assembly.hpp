@@ -44,9 +44,8 @@ struct PrimitiveState {
     trace::TraceRecorder* trace = nullptr;
     const Framebuffer* framebuffer = nullptr;
     // The deferred frame the batch's primitives are binned into (raster/scene.hpp); null: they
-    // are rasterized at once (traced batches). The framebuffer's size sizes its tiles.
+    // are rasterized at once (traced batches).
     raster::Scene* scene = nullptr;
-    int framebuffer_width = 0, framebuffer_height = 0;
     // Whole-draw vertex arrays: the primitives' vertices are vertices[elements[i]] for i in
     // [0, element_count) (each array element processed once); null: vertices[i] in order.
     const std::uint32_t* elements = nullptr;

@@ -7,6 +7,7 @@
 #include "raster/point_rules.hpp"
 #include "raster/smooth_line.hpp"
 #include "raster/smooth_point.hpp"
+#include "fragment/tests.hpp"
 #include "raster/thread_pool.hpp"
 
 namespace fixpipe::raster {
@@ -54,17 +55,17 @@ void own_pointers(SceneState& s, const FragmentState& fragment) {
 Scene::Scene() = default;
 Scene::~Scene() = default;
 
-const SceneState* Scene::bind(const FragmentState& fragment, const VaryingSet& varyings, const PixelRect& clip,
-                              int framebuffer_width, int framebuffer_height) {
-    if (framebuffer_width != width_ || framebuffer_height != height_) {
-        rasterize();
-        width_ = framebuffer_width;
-        height_ = framebuffer_height;
-        tiles_x_ = (width_ + kTileSize - 1) / kTileSize;
-        tiles_y_ = (height_ + kTileSize - 1) / kTileSize;
-        bins_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y_), {});
-        last_state_ = last_variant_ = nullptr;
-    }
+void Scene::resize(int framebuffer_width, int framebuffer_height) {
+    if (framebuffer_width == width_ && framebuffer_height == height_) return;
+    rasterize();  // nothing binned by then, but never lose a primitive
+    width_ = framebuffer_width;
+    height_ = framebuffer_height;
+    tiles_x_ = (width_ + kTileSize - 1) / kTileSize;
+    tiles_y_ = (height_ + kTileSize - 1) / kTileSize;
+    bins_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y_), {});
+}
+
+const SceneState* Scene::bind(const FragmentState& fragment, const VaryingSet& varyings, const PixelRect& clip) {
     if (states_used_ == states_.size()) states_.push_back(std::make_unique<SceneState>());
     SceneState& s = *states_[states_used_];
     own_pointers(s, fragment);
@@ -206,6 +207,26 @@ void Scene::point(const PipelineVertex& v, const PointOptions& opt, const SceneS
     bin(kPoint | index, x0, y0, x1, y1);
 }
 
+void Scene::clear(const SceneClear& c) {
+    const int x0 = std::max(c.region.x0, 0), y0 = std::max(c.region.y0, 0);
+    const int x1 = std::min(c.region.x1, width_), y1 = std::min(c.region.y1, height_);
+    if (x0 >= x1 || y0 >= y1) return;
+    const auto index = static_cast<std::uint32_t>(clears_.size());
+    clears_.push_back(c);
+    bytes_ += sizeof(SceneClear);
+    if (c.complete) {
+        // Tiles wholly inside the region start afresh.
+        for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty)
+            for (int tx = x0 / kTileSize; tx <= (x1 - 1) / kTileSize; ++tx) {
+                const bool inside = tx * kTileSize >= x0 && ty * kTileSize >= y0 &&
+                                    std::min(width_, (tx + 1) * kTileSize) <= x1 &&
+                                    std::min(height_, (ty + 1) * kTileSize) <= y1;
+                if (inside) bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(tx)].clear();
+            }
+    }
+    bin(kClear | index, x0, y0, x1 - 1, y1 - 1);
+}
+
 void Scene::draw_tile(int tile) const {
     const std::vector<std::uint32_t>& commands = bins_[static_cast<std::size_t>(tile)];
     if (commands.empty()) return;
@@ -231,9 +252,18 @@ void Scene::draw_tile(int tile) const {
                 else rasterize_line(*l.v[0], *l.v[1], within(l.state), l.opt, sink);
                 break;
             }
-            default: {
+            case kPoint: {
                 const PointCommand& p = points_[index];
                 rasterize_point(*p.v, within(p.state), p.opt, FragmentSink{&p.state->fragment});
+                break;
+            }
+            default: {
+                const SceneClear& c = clears_[index];
+                const ClearRegion r{std::max(tile_rect.x0, c.region.x0), std::max(tile_rect.y0, c.region.y0),
+                                    std::min(tile_rect.x1, c.region.x1), std::min(tile_rect.y1, c.region.y1)};
+                if (c.color) clear_color(*c.color, r, c.color_value, c.color_mask);
+                if (c.depth) clear_depth(*c.depth, r, c.depth_value);
+                if (c.stencil) clear_stencil(*c.stencil, r.x0, r.y0, r.x1, r.y1, c.stencil_value, c.stencil_mask);
                 break;
             }
         }
@@ -255,6 +285,7 @@ Scene& SceneQueue::binning(int framebuffer_width, int framebuffer_height) {
         width_ = framebuffer_width;
         height_ = framebuffer_height;
     }
+    scenes_[current_].resize(width_, height_);
     return scenes_[current_];
 }
 
@@ -283,6 +314,7 @@ void Scene::reset() {
     triangles_.clear();
     lines_.clear();
     points_.clear();
+    clears_.clear();
     commands_ = 0;
     bytes_ = 0;
     states_used_ = 0;

@@ -21,6 +21,7 @@
 
 #include "fragment/fragment_ops.hpp"
 #include "fragment/texture_env.hpp"
+#include "framebuffer/clear.hpp"
 #include "raster/line_point.hpp"
 #include "raster/thread_pool.hpp"
 #include "raster/triangle.hpp"
@@ -38,6 +39,22 @@ struct SceneState {
     std::array<std::uint32_t, 32> stipple{};
 };
 
+// A glClear as a scene records it: drawn tile by tile, in order with the primitives, by the
+// thread that draws the tile (so a clear neither waits for earlier drawing nor runs alone).
+struct SceneClear {
+    ClearRegion region{0, 0, 0, 0};  // top-down rows, half-open
+    ColorBuffer* color = nullptr;    // the colour buffer, when cleared
+    std::array<float, 4> color_value{0, 0, 0, 0};
+    std::array<bool, 4> color_mask{true, true, true, true};
+    DepthBuffer* depth = nullptr;  // the depth buffer, when depth is cleared
+    double depth_value = 1.0;
+    DepthBuffer* stencil = nullptr;  // the depth/stencil buffer, when stencil is cleared
+    std::uint8_t stencil_value = 0, stencil_mask = 0xFF;
+    // Every buffer the framebuffer has, every channel: what a tile inside the region held before
+    // is overwritten, so its earlier commands are dropped instead of drawn.
+    bool complete = false;
+};
+
 class Scene {
 public:
     Scene();
@@ -45,11 +62,10 @@ public:
     Scene(const Scene&) = delete;
     Scene& operator=(const Scene&) = delete;
 
-    // The snapshot for a batch drawn into a framebuffer of the given size: the last snapshot
-    // again when nothing changed, else a new one. A new framebuffer size rasterizes what is
-    // binned first.
-    const SceneState* bind(const FragmentState& fragment, const VaryingSet& varyings, const PixelRect& clip,
-                           int framebuffer_width, int framebuffer_height);
+    // Tiles for a framebuffer of this size (an empty scene; SceneQueue::binning sees to that).
+    void resize(int framebuffer_width, int framebuffer_height);
+    // The snapshot for a batch: the last snapshot again when nothing changed, else a new one.
+    const SceneState* bind(const FragmentState& fragment, const VaryingSet& varyings, const PixelRect& clip);
     // The same state with another fragment state (a triangle's polygon offset or stipple).
     const SceneState* bind_variant(const SceneState* base, const FragmentState& fragment);
 
@@ -69,6 +85,7 @@ public:
     void line(const PipelineVertex& a, const PipelineVertex& b, const LineOptions& opt, bool smooth,
               const SceneState* state);
     void point(const PipelineVertex& v, const PointOptions& opt, const SceneState* state);
+    void clear(const SceneClear& c);
 
     bool empty() const { return commands_ == 0 && vertex_arrays_.empty(); }
     // The scene has used its memory budget: the caller should rasterize at the next batch end.
@@ -85,7 +102,7 @@ public:
 private:
     static constexpr std::size_t kBudgetBytes = std::size_t{32} << 20;
     static constexpr std::size_t kMaxSpareArrays = 64;
-    enum Kind : std::uint32_t { kTriangle = 0, kLine = 1u << 30, kPoint = 2u << 30 };
+    enum Kind : std::uint32_t { kTriangle = 0, kLine = 1u << 30, kPoint = 2u << 30, kClear = 3u << 30 };
     static constexpr std::uint32_t kKindMask = 3u << 30;
 
     struct TriangleCommand {
@@ -113,6 +130,7 @@ private:
     std::vector<TriangleCommand> triangles_;
     std::vector<LineCommand> lines_;
     std::vector<PointCommand> points_;
+    std::vector<SceneClear> clears_;
     std::size_t commands_ = 0, bytes_ = 0;
 
     // Snapshots (stable addresses), and the last one bound for reuse.

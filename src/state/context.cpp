@@ -2,12 +2,7 @@
 
 namespace fixpipe {
 
-namespace {
-thread_local Context* g_current = nullptr;
-}
-
-Context* current_context() { return g_current; }
-void set_current_context(Context* ctx) { g_current = ctx; }
+thread_local Context* g_current_context = nullptr;
 
 Context::Context(ColorFormat format, DepthFormat depth_format) : color_format(format) {
     framebuffer.color.set_format(format);

@@ -222,8 +222,10 @@ struct Context {
     std::shared_ptr<raster::SceneQueue> scenes;
 };
 
-// The context current on this thread, or null.
-Context* current_context();
-void set_current_context(Context* ctx);
+// The context current on this thread, or null. Every GL call looks it up, so it is an inline
+// read of an initial-exec TLS slot (no __tls_get_addr call), as Mesa's dispatch does.
+extern thread_local Context* g_current_context __attribute__((tls_model("initial-exec")));
+inline Context* current_context() { return g_current_context; }
+inline void set_current_context(Context* ctx) { g_current_context = ctx; }
 
 }  // namespace fixpipe

@@ -343,6 +343,7 @@ TEST_CASE("trace: step mode stops the picture after K primitives or K fragments"
     REQUIRE(glTraceBeginFIXPIPE("step=1") == GL_TRUE);
     two_triangles();
     REQUIRE(glTraceEndFIXPIPE() == GL_TRUE);
+    glFinish();
     CHECK(c.pixels == first_only);
     CHECK(c.pixels != both);
 

@@ -25,6 +25,7 @@ std::vector<std::uint8_t> render_immediate(GLenum mode, const std::vector<V>& vs
         glVertex2f(vs[i].x, vs[i].y);
     }
     glEnd();
+    glFinish();
     return c.pixels;
 }
 
@@ -43,6 +44,7 @@ TEST_CASE("vertex arrays: glDrawArrays and glDrawElements equal immediate mode")
             glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(V), kQuadStrip[0].rgba);
             glDrawArrays(mode, 0, 6);
             CHECK(glGetError() == GL_NO_ERROR);
+            glFinish();
             CHECK(c.pixels == expected);
         }
         for (GLenum type : {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_UNSIGNED_INT}) {
@@ -59,6 +61,7 @@ TEST_CASE("vertex arrays: glDrawArrays and glDrawElements equal immediate mode")
                               : type == GL_UNSIGNED_SHORT ? static_cast<const void*>(i16) : static_cast<const void*>(i32);
             glDrawElements(mode, 6, type, idx);
             CHECK(glGetError() == GL_NO_ERROR);
+            glFinish();
             if (mode != GL_QUAD_STRIP) CHECK(c.pixels == expected);  // indexed quads use the other diagonal
         }
     }
@@ -97,6 +100,7 @@ TEST_CASE("vertex arrays: buffer objects hold vertices and indices; pointers are
     CHECK(glUnmapBuffer(GL_ELEMENT_ARRAY_BUFFER) == GL_TRUE);
     glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, nullptr);
     CHECK(glGetError() == GL_NO_ERROR);
+    glFinish();
     CHECK(c.pixels == expected);
     GLint binding = -1;
     glGetIntegerv(GL_VERTEX_ARRAY_BUFFER_BINDING, &binding);
