@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "pipeline/float_round.hpp"
+
 namespace fixpipe {
 
 namespace {
@@ -14,14 +16,14 @@ std::int32_t to_int(float f) {
     if (!(f >= -2147483648.0f && f < 2147483648.0f)) return INT32_MIN;
     return static_cast<std::int32_t>(f);
 }
-std::int32_t ifloor(float f) { return to_int(std::floor(f)); }
+std::int32_t ifloor(float f) { return to_int(floor_float(f)); }
 std::int32_t iround(float f) { return to_int(std::nearbyint(f)); }  // round half to even
 std::int32_t itrunc(float f) { return to_int(f); }
 bool is_pot(int n) { return (n & (n - 1)) == 0; }
 float ubyte_to_float_tex(std::uint8_t v) { return static_cast<float>(v) * static_cast<float>(1.0 / 255.0); }
 
 // x - floor(x), and the same kept below 1 ("fract_safe").
-float fract(float x) { return x - std::floor(x); }
+float fract(float x) { return x - floor_float(x); }
 float fract_safe(float x) { return std::min(fract(x), 0.99999994f); }
 
 // Mirror function of the float path: |2 * (x/2 - round(x/2))|, NaN to 0.
@@ -34,7 +36,7 @@ float mirror(float x) {
 }
 
 void ifloor_fract(float u, int& i, float& f) {
-    const float fl = std::floor(u);
+    const float fl = floor_float(u);
     i = to_int(fl);
     f = u - fl;
 }

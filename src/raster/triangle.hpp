@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "fragment/fragment_span.hpp"
+#include "pipeline/float_round.hpp"
 #include "raster/raster_common.hpp"
 #include "vertex/pipeline_vertex.hpp"
 
@@ -39,10 +40,9 @@ struct SnappedTriangle {
     std::int64_t area;  // > 0 counter-clockwise in GL window coordinates (y up)
 };
 
-// Fixed-point position of one window coordinate: round_half_even((v - 0.5) * 256).
-inline std::int64_t snap_coordinate(float v) {
-    return static_cast<std::int64_t>(std::nearbyint((v - 0.5f) * 256.0f));
-}
+// Fixed-point position of one window coordinate: round_half_even((v - 0.5) * 256), for the
+// drawable positions (raster_common.hpp), whose products stay far below 2^62.
+inline std::int64_t snap_coordinate(float v) { return round_to_int64((v - 0.5f) * 256.0f); }
 
 inline SnappedTriangle snap_triangle(const PipelineVertex& a, const PipelineVertex& b, const PipelineVertex& c) {
     SnappedTriangle t;
