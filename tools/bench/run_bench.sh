@@ -44,17 +44,41 @@ if [[ -x /usr/bin/time ]]; then have_time=1; fi
 
 now() { date +%s.%N; }
 
-# run_w1 EXE PNG: prints "seconds peak_rss_kib" (rss "null" without /usr/bin/time).
+# W8's data: a 2000x2000 float32 .npy DEM (sums of sines of falling amplitude, in metres over a
+# 10 km square), written once per run by python3's standard library (no numpy needed).
+dem_npy() { # dem_npy FILE N
+  python3 - "$1" "$2" <<'PY'
+import math, struct, sys
+path, n = sys.argv[1], int(sys.argv[2])
+header = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d), }" % (n, n)
+header += " " * (63 - (10 + len(header)) % 64) + "\n"
+waves = [(2.0 ** k, 400.0 / 1.8 ** k, 1.3 * k) for k in range(1, 9)]
+with open(path, "wb") as f:
+    f.write(b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode())
+    for j in range(n):
+        y = j / n
+        row = [sum(a * math.sin(w * (x / n) * 6.283 + p) * math.cos(w * y * 5.1 - p) for w, a, p in waves) + 1200.0
+               for x in range(n)]
+        f.write(struct.pack("<%df" % n, *row))
+PY
+}
+
+# run_w1 EXE PNG [W8]: prints "seconds peak_rss_kib" (rss "null" without /usr/bin/time). W1 draws
+# Figure 2.1; with W8, the DEM in $out/dem.npy.
 run_w1() {
   local exe="$1" png="$2" extra=() t0 t1 rss="null"
+  local args=(--figure 2.1)
+  if [[ "${3:-}" == W8 ]]; then
+    args=(--data "$out/dem.npy" --domain 0:10000:0:10000 --zscale 3 --shading gouraud --colormap viridis --size 1280x960)
+  fi
   if [[ $smoke -eq 1 ]]; then extra=(--size 64x48); fi
   t0=$(now)
   if [[ $have_time -eq 1 ]]; then
-    /usr/bin/time -f %M -o "$out/time.txt" "$exe" --figure 2.1 "${extra[@]}" -o "$png" >/dev/null
+    /usr/bin/time -f %M -o "$out/time.txt" "$exe" "${args[@]}" "${extra[@]}" -o "$png" >/dev/null
     t1=$(now)
     rss=$(tail -n 1 "$out/time.txt")
   else
-    "$exe" --figure 2.1 "${extra[@]}" -o "$png" >/dev/null
+    "$exe" "${args[@]}" "${extra[@]}" -o "$png" >/dev/null
     t1=$(now)
   fi
   [[ -s "$png" ]] || { echo "run_bench.sh: $exe wrote no PNG" >&2; return 1; }
@@ -73,8 +97,16 @@ run_gl() {
 }
 
 if [[ $smoke -eq 1 ]]; then
+  dem_npy "$out/dem.npy" 40
+else
+  dem_npy "$out/dem.npy" 2000
+fi
+
+if [[ $smoke -eq 1 ]]; then
   run_w1 "$heightplot" "$out/w1.png" >/dev/null
   echo "W1 ok"
+  run_w1 "$heightplot" "$out/w8.png" W8 >/dev/null
+  echo "W8 ok"
   for w in W2 W3 W4 W5 W6 W7; do
     run_gl "$bench" "$w" >/dev/null
     echo "$w ok"
@@ -105,14 +137,15 @@ desc_W4="1000x1000 lit smooth grid, immediate mode, 1920x1080"
 desc_W5="20 blended full-screen quads, 1920x1080"
 desc_W6="200x200 lit grid, LINEAR_MIPMAP_LINEAR texture, 1920x1080"
 desc_W7="20000 lines + 20000 1px points + 5000 4px points, 1920x1080"
+desc_W8="heightplot of a 2000x2000 DEM (.npy), Gouraud, viridis, 1280x960, whole process"
 
 run_one() { # run_one W IMPL
   local w="$1" impl="$2" r
-  if [[ "$w" == W1 ]]; then
+  if [[ "$w" == W1 || "$w" == W8 ]]; then
     case "$impl" in
-      fixpipe) r=$(run_w1 "$heightplot" "$out/w1-$impl.png") ;;
-      fixpipe1) r=$(FIXPIPE_THREADS=1 run_w1 "$heightplot" "$out/w1-$impl.png") ;;
-      *) r=$(run_w1 "$heightplot_mesa" "$out/w1-$impl.png") ;;
+      fixpipe) r=$(run_w1 "$heightplot" "$out/$w-$impl.png" "$w") ;;
+      fixpipe1) r=$(FIXPIPE_THREADS=1 run_w1 "$heightplot" "$out/$w-$impl.png" "$w") ;;
+      *) r=$(run_w1 "$heightplot_mesa" "$out/$w-$impl.png" "$w") ;;
     esac
     samples[$w,$impl]+="${r%% *} "
     rss_samples[$w,$impl]+="${r##* } "
@@ -128,10 +161,10 @@ run_one() { # run_one W IMPL
 }
 
 load_start=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
-for w in W1 W2 W3 W4 W5 W6 W7; do
-  # W1 measures whole processes: one untimed run of each warms the page cache and the dynamic
-  # loader. W2-W7 warm up inside each run instead (one untimed frame before the timed ones).
-  if [[ "$w" == W1 ]]; then
+for w in W1 W2 W3 W4 W5 W6 W7 W8; do
+  # W1 and W8 measure whole processes: one untimed run of each warms the page cache and the
+  # dynamic loader. W2-W7 warm up inside each run instead (one untimed frame before the timed ones).
+  if [[ "$w" == W1 || "$w" == W8 ]]; then
     echo "== $w: warm-up" >&2
     for impl in "${impls[@]}"; do
       run_one "$w" "$impl"
@@ -180,7 +213,7 @@ md="$out/results.md" json="$out/results.json"
 } >"$json"
 
 first=1
-for w in W1 W2 W3 W4 W5 W6 W7; do
+for w in W1 W2 W3 W4 W5 W6 W7 W8; do
   desc_var="desc_$w"
   read -r fmed fmin fmax fspread <<<"$(stats "${samples[$w,fixpipe]}")"
   read -r omed omin omax ospread <<<"$(stats "${samples[$w,fixpipe1]}")"
@@ -192,7 +225,7 @@ for w in W1 W2 W3 W4 W5 W6 W7; do
   fi
   label="$w ${!desc_var}"
   rss_json=""
-  if [[ "$w" == W1 && $have_time -eq 1 ]]; then
+  if [[ ( "$w" == W1 || "$w" == W8 ) && $have_time -eq 1 ]]; then
     frss=$(stats "${rss_samples[$w,fixpipe]}" | awk '{ printf "%d", $1 }')
     rss_json=", \"fixpipe_peak_rss_kib\": $frss"
     label="$label; peak RSS fixpipe $((frss / 1024)) MiB"
