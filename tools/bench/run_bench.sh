@@ -197,7 +197,7 @@ load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)
 md="$out/results.md" json="$out/results.json"
 {
   echo "Date: $when; CPU: $cpu ($ncpu logical CPUs); fixpipe: $fixpipe_version; Mesa: $mesa_version" \
-       "(GALLIUM_DRIVER=llvmpipe, GALLIUM_OVERRIDE_CPU_CAPS=sse4.1); $reps alternating runs per build; W1 after 1 warm-up" \
+       "(GALLIUM_DRIVER=llvmpipe, GALLIUM_OVERRIDE_CPU_CAPS=sse4.1); $reps alternating runs per build; W1 and W8 after 1 warm-up" \
        "run of each, W2-W7 $frames timed frame(s) per run after 1 warm-up frame." \
        "Load average (1/5/15 min) at start: $load_start, at end: $load_end."
   echo
@@ -252,7 +252,7 @@ for w in W1 W2 W3 W4 W5 W6 W7 W8; do
       echo -n " \"samples_s\": [$(echo ${samples[$w,mesa]} | tr ' ' ',')]}"
       echo -n ", \"throughput_ratio_fixpipe_over_llvmpipe\": $ratio"
     fi
-    if [[ "$w" != W1 && -n "$mmed" ]]; then
+    if [[ "$w" != W1 && "$w" != W8 && -n "$mmed" ]]; then
       echo -n ", \"checksums\": {\"fixpipe\": ${checks[$w,fixpipe]}, \"llvmpipe\": ${checks[$w,mesa]}}"
     fi
     echo "$rss_json}"
