@@ -157,11 +157,8 @@ void Scene::triangle(const PipelineVertex& a, const PipelineVertex& b, const Pip
         t.v[2] = copy_vertex(c);
         if (opt.flat) t.opt.flat = copy_vertex(*opt.flat);
     }
-    const auto index = static_cast<std::uint32_t>(triangles_.size());
-    triangles_.push_back(t);
-    bytes_ += sizeof(TriangleCommand);
-    bin(kTriangle | index, static_cast<int>(ts.bx0), static_cast<int>(ts.by0), static_cast<int>(ts.bx1),
-        static_cast<int>(ts.by1));
+    append(triangles_, t, kTriangle, static_cast<int>(ts.bx0), static_cast<int>(ts.by0), static_cast<int>(ts.bx1),
+           static_cast<int>(ts.by1));
 }
 
 void Scene::line(const PipelineVertex& a, const PipelineVertex& b, const LineOptions& opt, bool smooth,
@@ -183,10 +180,7 @@ void Scene::line(const PipelineVertex& a, const PipelineVertex& b, const LineOpt
     if (opt.flat) l.opt.flat = copy_vertex(*opt.flat);
     l.smooth = smooth;
     l.state = state;
-    const auto index = static_cast<std::uint32_t>(lines_.size());
-    lines_.push_back(l);
-    bytes_ += sizeof(LineCommand);
-    bin(kLine | index, bx0, by0, bx1, by1);
+    append(lines_, l, kLine, bx0, by0, bx1, by1);
 }
 
 void Scene::point(const PipelineVertex& v, const PointOptions& opt, const SceneState* state) {
@@ -201,19 +195,13 @@ void Scene::point(const PipelineVertex& v, const PointOptions& opt, const SceneS
     p.v = copy_vertex(v);
     p.opt = opt;
     p.state = state;
-    const auto index = static_cast<std::uint32_t>(points_.size());
-    points_.push_back(p);
-    bytes_ += sizeof(PointCommand);
-    bin(kPoint | index, x0, y0, x1, y1);
+    append(points_, p, kPoint, x0, y0, x1, y1);
 }
 
 void Scene::clear(const SceneClear& c) {
     const int x0 = std::max(c.region.x0, 0), y0 = std::max(c.region.y0, 0);
     const int x1 = std::min(c.region.x1, width_), y1 = std::min(c.region.y1, height_);
     if (x0 >= x1 || y0 >= y1) return;
-    const auto index = static_cast<std::uint32_t>(clears_.size());
-    clears_.push_back(c);
-    bytes_ += sizeof(SceneClear);
     if (c.complete) {
         // Tiles wholly inside the region start afresh.
         for (int ty = y0 / kTileSize; ty <= (y1 - 1) / kTileSize; ++ty)
@@ -224,7 +212,7 @@ void Scene::clear(const SceneClear& c) {
                 if (inside) bins_[static_cast<std::size_t>(ty) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(tx)].clear();
             }
     }
-    bin(kClear | index, x0, y0, x1 - 1, y1 - 1);
+    append(clears_, c, kClear, x0, y0, x1 - 1, y1 - 1);
 }
 
 void Scene::draw_tile(int tile) const {

@@ -124,6 +124,14 @@ private:
 
     const PipelineVertex* copy_vertex(const PipelineVertex& v);
     void bin(std::uint32_t command, int x0, int y0, int x1, int y1);  // inclusive pixel bounds
+    // Stores a command of one kind and bins it over the inclusive pixel bounds.
+    template <class Command>
+    void append(std::vector<Command>& list, const Command& command, Kind kind, int x0, int y0, int x1, int y1) {
+        const auto index = static_cast<std::uint32_t>(list.size());
+        list.push_back(command);
+        bytes_ += sizeof(Command);
+        bin(kind | index, x0, y0, x1, y1);
+    }
 
     int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
     std::vector<std::vector<std::uint32_t>> bins_;

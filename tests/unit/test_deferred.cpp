@@ -16,13 +16,7 @@ namespace {
 
 using fixpipe::test::OffscreenContext;
 
-void pixel_ortho(int w, int h) {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, w, 0, h, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
+using fixpipe::test::pixel_ortho;
 
 void rect(float x0, float y0, float x1, float y1, float r, float g, float b) {
     glColor3f(r, g, b);

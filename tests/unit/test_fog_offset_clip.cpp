@@ -15,13 +15,7 @@ using namespace fixpipe;
 
 namespace {
 
-void pixel_ortho(int w, int h) {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, w, 0, h, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
+using fixpipe::test::pixel_ortho;
 
 PipelineVertex window_vertex(float x, float y, float z) {
     PipelineVertex v{};

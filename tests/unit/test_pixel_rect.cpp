@@ -10,13 +10,7 @@
 
 namespace {
 
-void pixel_ortho(int w, int h) {
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, w, 0, h, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
+using fixpipe::test::pixel_ortho;
 
 }  // namespace
 

@@ -33,4 +33,13 @@ struct OffscreenContext {
     const std::uint8_t* at_row(int x, int row) const { return at(x, height - 1 - row); }
 };
 
+// Projection and modelview mapping GL window coordinates to object coordinates (pixel units).
+inline void pixel_ortho(int w, int h) {
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
 }  // namespace fixpipe::test
