@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "primitive/primitive_ops.hpp"
+#include "raster/raster_common.hpp"
 #include "vertex/pipeline_vertex.hpp"
 
 namespace fixpipe::raster {
@@ -32,8 +33,16 @@ inline PipelineVertex window_lerp(const PipelineVertex& a, const PipelineVertex&
 template <class Emit>
 void stipple_line(const PipelineVertex& a, const PipelineVertex& b, const LineStippleConfig& s, int& counter,
                   Emit&& emit) {
+    // A line with an endpoint too far out to snap is not drawn (raster_common.hpp): walking it one
+    // step per pixel would take up to 2^31 steps (gl_stream fuzzer, regression
+    // stipple_line_far_endpoint). It goes on whole, for the rasterizer to drop.
+    if (!drawable_position(a.window[0], a.window[1]) || !drawable_position(b.window[0], b.window[1])) {
+        emit(a, b);
+        return;
+    }
     const float dx = b.window[0] - a.window[0], dy = b.window[1] - a.window[1];
     const float length = std::fmax(std::fabs(dx), std::fabs(dy));
+    const int period = 16 * s.factor;  // the pattern repeats: the counter is kept below it
     bool on = false;
     float start = 0.0f;
     int i = 0;
@@ -48,7 +57,7 @@ void stipple_line(const PipelineVertex& a, const PipelineVertex& b, const LineSt
             }
             on = bit;
         }
-        ++counter;
+        if (++counter >= period) counter -= period;
     }
     if (on && start < length) emit(window_lerp(a, b, start / length), window_lerp(a, b, 1.0f));
 }
